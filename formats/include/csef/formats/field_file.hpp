@@ -1,0 +1,62 @@
+// FieldFile: the in-memory image of one baked field file (the csef HDF5 schema, see
+// docs/formats.md). formats/ writes and reads it with full validation; it knows the schema
+// and no mathematics beyond what validation needs.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "csef/runtime/axis.hpp"
+
+namespace csef::formats {
+
+/// Current schema version written into every file ("csef_schema_version").
+inline constexpr std::int64_t kSchemaVersion = 1;
+/// Value of the root attribute "csef_schema".
+inline constexpr const char* kSchemaName = "csef-field";
+
+/// One grid axis with its CF description. Becomes a 1-D float64 coordinate dataset named
+/// `name`, attached to every layer as an HDF5 dimension scale.
+struct AxisInfo {
+  std::string name;       ///< dataset/dimension name, e.g. "q1" or "x"; [A-Za-z_][A-Za-z0-9_]*
+  std::string units;      ///< CF units, e.g. "rad" or "m"
+  std::string long_name;  ///< CF long_name, e.g. "shoulder abduction/adduction"
+  runtime::Axis axis;     ///< min, max (in units), count
+};
+
+/// Metadata attribute value types.
+using AttributeValue =
+    std::variant<std::string, std::int64_t, double, std::vector<double>, std::vector<std::string>>;
+
+struct Attribute {
+  std::string name;
+  AttributeValue value;
+};
+
+/// A gridded dataset: `components` float32 values per node, node-major, row-major nodes
+/// (axis 0 slowest). Stored as an HDF5 dataset of shape (n0, ..., nD-1[, components]).
+struct Layer {
+  std::string name;       ///< dataset name: "value", "gradient", or e.g. "q_star"
+  std::string units;      ///< CF units
+  std::string long_name;  ///< CF long_name
+  int components = 1;     ///< 1 for a scalar layer; > 1 adds a trailing "component" dimension
+  std::vector<float> data;
+};
+
+struct FieldFile {
+  std::string kind;                   ///< "csef" (joint space) or "tsef" (task space)
+  std::vector<AxisInfo> axes;         ///< 1..7 axes
+  Layer value;                        ///< the field f_e (components == 1), name "value"
+  std::optional<Layer> gradient;      ///< optional analytic node gradient, components == D
+  std::vector<Layer> extra_layers;    ///< kind-specific layers (e.g. TSEF q_star)
+  std::vector<Attribute> attributes;  ///< metadata written as root attributes
+
+  std::size_t node_count() const noexcept;
+  /// Attribute by name, or nullptr.
+  const Attribute* find_attribute(const std::string& name) const noexcept;
+};
+
+}  // namespace csef::formats
