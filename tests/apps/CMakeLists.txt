@@ -1,0 +1,1 @@
+# tests for apps/ (see tests/CMakeLists.txt for csef_add_test)
