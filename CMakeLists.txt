@@ -1,7 +1,8 @@
 cmake_minimum_required(VERSION 3.25)
-project(csef VERSION 0.1.0 LANGUAGES CXX
+project(csef VERSION 0.1.0 LANGUAGES C CXX
         DESCRIPTION "Configuration Space Ergonomic Fields: offline baker and real-time runtime")
 
+# C is enabled only because FindHDF5 probes the HDF5 C compiler wrapper.
 # Everything is C++20; no compiler extensions so the code stays portable to clang.
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
