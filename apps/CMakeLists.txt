@@ -1,1 +1,22 @@
-# apps/ targets
+# apps/: the `csef` executable, a thin face over csef_cli (the subcommands as a library, so
+# tests reach everything the tool does).
+add_library(csef_cli STATIC
+  cli/src/parse.cpp
+  cli/src/bake_config.cpp
+  cli/src/field_metadata.cpp
+  cli/src/verify.cpp
+  cli/src/command_line.cpp
+  cli/src/cmd_bake.cpp
+  cli/src/cmd_inspect.cpp
+  cli/src/cmd_query.cpp
+  cli/src/cmd_verify.cpp
+  cli/src/run_main.cpp)
+target_include_directories(csef_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli/include)
+target_link_libraries(csef_cli PUBLIC csef_baker csef_formats csef_fields csef_runtime
+                               PRIVATE Boost::program_options)
+csef_target_warnings(csef_cli)
+
+add_executable(csef csef/main.cpp)
+target_link_libraries(csef PRIVATE csef_cli)
+csef_target_warnings(csef)
+install(TARGETS csef RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,1 +1,19 @@
-# baker/ targets
+# csef::baker: turns a field definition into a sampled grid (grid layout, OpenMP, progress).
+# No file formats. OpenMP stays private: nothing in the public headers needs it.
+add_library(csef_baker
+  src/grid_spec.cpp
+  src/progress.cpp
+  src/parallel_nodes.cpp
+  src/bake_csef.cpp)
+add_library(csef::baker ALIAS csef_baker)
+set_target_properties(csef_baker PROPERTIES EXPORT_NAME baker OUTPUT_NAME csef_baker)
+target_include_directories(csef_baker PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(csef_baker PUBLIC csef_fields csef_runtime PRIVATE OpenMP::OpenMP_CXX)
+csef_target_warnings(csef_baker)
+install(TARGETS csef_baker EXPORT csefTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

@@ -1,1 +1,20 @@
-# fields/ targets
+# csef::fields: the mathematics (kinematic models, regions, the analytic CSEF). No I/O,
+# no threads, no grids.
+add_library(csef_fields
+  src/planar_arm.cpp
+  src/upper_limb.cpp
+  src/region.cpp
+  src/csef.cpp
+  src/presets.cpp)
+add_library(csef::fields ALIAS csef_fields)
+set_target_properties(csef_fields PROPERTIES EXPORT_NAME fields OUTPUT_NAME csef_fields)
+target_include_directories(csef_fields PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(csef_fields PUBLIC Eigen3::Eigen)
+csef_target_warnings(csef_fields)
+install(TARGETS csef_fields EXPORT csefTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

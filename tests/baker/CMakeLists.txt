@@ -1,1 +1,3 @@
-# tests for baker/ (see tests/CMakeLists.txt for csef_add_test)
+csef_add_test(baker_tests
+  SOURCES test_grid_spec.cpp test_bake_determinism.cpp test_bake_accuracy.cpp
+  LIBS csef::baker csef_cli)

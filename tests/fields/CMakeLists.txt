@@ -1,1 +1,1 @@
-# tests for fields/ (see tests/CMakeLists.txt for csef_add_test)
+csef_add_test(fields_tests SOURCES test_kinematics.cpp test_csef.cpp LIBS csef::fields)

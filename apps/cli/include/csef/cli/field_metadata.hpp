@@ -1,0 +1,33 @@
+// The bridge between a bake (config + model + sampled grid) and the self-describing file:
+// which metadata attributes a CSEF file carries, and how `csef verify` rebuilds the analytic
+// field from them. The attribute names are the schema's (docs/formats.md).
+#pragma once
+
+#include "csef/baker/bake_csef.hpp"
+#include "csef/cli/bake_config.hpp"
+#include "csef/fields/csef.hpp"
+#include "csef/formats/field_file.hpp"
+
+namespace csef::cli {
+
+/// Tool version written into every file.
+inline constexpr const char* kToolVersion = "0.1.0";
+
+/// Assembles the file image of a joint-space bake: axes named after the joints (rad),
+/// value (and gradient) layers, and the metadata attributes.
+formats::FieldFile make_csef_file(const BakeConfig& config, const fields::ModelInfo& model,
+                                  baker::BakedField baked);
+
+/// Rebuilds the analytic CSEF definition from a file's metadata (region, q_opt, epsilon,
+/// box corners, weights, signed). Errors name the missing or malformed attribute.
+Result<fields::CsefDefinition> csef_from_file(const formats::FieldFile& file);
+
+/// Reads a numeric array / string / integer attribute; errors name it.
+Result<std::vector<double>> numbers_attribute(const formats::FieldFile& file,
+                                              const std::string& name);
+Result<std::string> string_attribute(const formats::FieldFile& file, const std::string& name);
+
+/// Current UTC time as ISO 8601 ("2026-12-12T13:45:00Z").
+std::string utc_now();
+
+}  // namespace csef::cli

@@ -1,0 +1,71 @@
+// csef bake CONFIG.ini: config -> grid -> sampled field -> atomic HDF5 write.
+#include <iomanip>
+#include <ostream>
+
+#include "command_line.hpp"
+#include "csef/baker/bake_csef.hpp"
+#include "csef/cli/bake_config.hpp"
+#include "csef/cli/field_metadata.hpp"
+#include "csef/cli/parse.hpp"
+#include "csef/formats/hdf5_io.hpp"
+
+namespace csef::cli {
+namespace po = boost::program_options;
+
+int run_bake(const Args& args, std::ostream& out, std::ostream& err) {
+  po::options_description desc("options");
+  desc.add_options()
+      ("config", po::value<std::string>()->required(), "bake config (INI), see configs/")
+      ("out,o", po::value<std::string>(), "output file (default: the config's output.file)")
+      ("threads,j", po::value<std::string>(), "OpenMP threads (default: all cores)")
+      ("quiet,q", "no progress bar")
+      ("max-memory", po::value<std::string>()->default_value("4G"),
+       "refuse grids whose outputs need more (bytes; K, M, G suffixes)");
+  po::positional_options_description pos;
+  pos.add("config", 1);
+  ParsedCommand p = parse_command("bake", args, desc, pos, "CONFIG.ini [options]", out, err);
+  if (p.help) return kExitOk;
+  if (!p.ok) return kExitBadInput;
+
+  baker::BakeOptions options;
+  options.quiet = p.vm.count("quiet") != 0;
+  if (p.vm.count("threads")) {
+    Result<long long> t = parse_integer(p.vm["threads"].as<std::string>(), 1, 1024);
+    if (!t) return err << "csef bake: --threads: " << t.error() << "\n", kExitBadInput;
+    options.threads = static_cast<int>(t.value());
+  }
+  Result<unsigned long long> mem = parse_bytes(p.vm["max-memory"].as<std::string>());
+  if (!mem) return err << "csef bake: --max-memory: " << mem.error() << "\n", kExitBadInput;
+  options.max_memory = mem.value();
+
+  Result<BakeConfig> config = load_bake_config(p.vm["config"].as<std::string>());
+  if (!config) return err << "csef bake: " << config.error() << "\n", kExitBadInput;
+  options.store_gradient = config->store_gradient;
+  const std::string path =
+      p.vm.count("out") ? p.vm["out"].as<std::string>() : config->output;
+  if (path.empty())
+    return err << "csef bake: no output file: give --out or output.file in " << config->path
+               << "\n",
+           kExitBadInput;
+
+  Result<fields::ModelInfo> model = model_info(config.value());
+  if (!model) return err << "csef bake: " << model.error() << "\n", kExitBadInput;
+  Result<baker::GridSpec> grid = baker::make_grid(model->lower, model->upper, config->points);
+  if (!grid) return err << "csef bake: " << config->path << ": " << grid.error() << "\n", kExitBadInput;
+  Result<baker::BakedField> baked = baker::bake_csef(config->csef, grid.value(), options);
+  if (!baked) return err << "csef bake: " << config->path << ": " << baked.error() << "\n", kExitBadInput;
+
+  const baker::BakeStats stats = baked->stats;
+  formats::FieldFile file = make_csef_file(config.value(), model.value(), std::move(baked.value()));
+  if (Result<void> w = formats::write_field(path, file); !w)
+    return err << "csef bake: " << w.error() << "\n", kExitBadInput;
+  out << "baked " << file.kind << " " << model->name << " (subject " << config->subject.name
+      << ", task " << config->task << "): " << stats.nodes << " nodes in " << std::fixed
+      << std::setprecision(3) << stats.seconds << " s on " << stats.threads << " thread(s), "
+      << std::setprecision(1) << 100.0 * static_cast<double>(stats.inside_nodes) /
+                                     static_cast<double>(stats.nodes)
+      << "% inside Omega -> " << path << "\n";
+  return kExitOk;
+}
+
+}  // namespace csef::cli

@@ -1,0 +1,98 @@
+// csef inspect FILE: what a safety engineer wants to know about a baked file before use.
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <ostream>
+#include <sstream>
+
+#include "command_line.hpp"
+#include "csef/baker/bake_csef.hpp"
+#include "csef/formats/hdf5_io.hpp"
+
+namespace csef::cli {
+namespace po = boost::program_options;
+namespace {
+
+std::string show(const formats::AttributeValue& v) {
+  std::ostringstream s;
+  s << std::setprecision(10);
+  if (const auto* x = std::get_if<std::string>(&v)) {
+    const auto lines = std::count(x->begin(), x->end(), '\n');
+    if (lines > 1) s << "(" << lines << " lines of text)";
+    else s << *x;
+  } else if (const auto* i = std::get_if<std::int64_t>(&v)) {
+    s << *i;
+  } else if (const auto* d = std::get_if<double>(&v)) {
+    s << *d;
+  } else if (const auto* dv = std::get_if<std::vector<double>>(&v)) {
+    for (std::size_t k = 0; k < dv->size(); ++k) s << (k ? ", " : "") << (*dv)[k];
+  } else if (const auto* sv = std::get_if<std::vector<std::string>>(&v)) {
+    for (std::size_t k = 0; k < sv->size(); ++k) s << (k ? ", " : "") << (*sv)[k];
+  }
+  return s.str();
+}
+
+}  // namespace
+
+int run_inspect(const Args& args, std::ostream& out, std::ostream& err) {
+  po::options_description desc("options");
+  desc.add_options()("file", po::value<std::string>()->required(), "baked field (.h5)");
+  po::positional_options_description pos;
+  pos.add("file", 1);
+  ParsedCommand p = parse_command("inspect", args, desc, pos, "FILE.h5", out, err);
+  if (p.help) return kExitOk;
+  if (!p.ok) return kExitBadInput;
+  const std::string path = p.vm["file"].as<std::string>();
+  Result<formats::FieldFile> file = formats::read_field(path);
+  if (!file) return err << "csef inspect: " << file.error() << "\n", kExitBadInput;
+  const formats::FieldFile& f = file.value();
+
+  out << std::setprecision(6);
+  out << "file      " << path << "\n";
+  out << "schema    " << formats::kSchemaName << " v" << formats::kSchemaVersion << "\n";
+  out << "kind      " << f.kind << "\n";
+  out << "axes      " << f.axes.size() << " (" << f.node_count() << " nodes)\n";
+  for (const auto& a : f.axes)
+    out << "  " << std::left << std::setw(4) << a.name << std::right << " [" << a.axis.min
+        << ", " << a.axis.max << "] " << a.units << ", " << a.axis.count << " points, spacing "
+        << a.axis.spacing() << " " << a.units << "  (" << a.long_name << ")\n";
+  out << "layers    " << f.value.name << " [" << f.value.units << "]";
+  if (f.gradient) out << ", " << f.gradient->name << " [" << f.gradient->components << " components]";
+  for (const auto& l : f.extra_layers) out << ", " << l.name << " [" << l.components << "]";
+  out << "\n";
+
+  const auto& v = f.value.data;
+  double lo = v.empty() ? 0.0 : v[0], hi = lo, sum = 0.0;
+  std::size_t inside = 0;
+  for (float x : v) {
+    lo = std::min(lo, static_cast<double>(x));
+    hi = std::max(hi, static_cast<double>(x));
+    sum += x;
+    inside += x <= 0.0f;
+  }
+  std::vector<float> sorted = v;
+  std::sort(sorted.begin(), sorted.end());
+  auto pct = [&](double q) {
+    return sorted.empty() ? 0.0 : static_cast<double>(sorted[static_cast<std::size_t>(q * static_cast<double>(sorted.size() - 1))]);
+  };
+  out << "values    min " << lo << ", median " << pct(0.5) << ", mean "
+      << sum / static_cast<double>(std::max<std::size_t>(v.size(), 1)) << ", p95 " << pct(0.95)
+      << ", max " << hi << " " << f.value.units << "\n";
+  out << "inside    " << std::fixed << std::setprecision(2)
+      << 100.0 * static_cast<double>(inside) / static_cast<double>(std::max<std::size_t>(v.size(), 1))
+      << "% of nodes inside Omega (f_e <= 0)\n"
+      << std::defaultfloat << std::setprecision(6);
+  Result<formats::FileSizes> sizes = formats::file_sizes(path);
+  if (sizes) {
+    out << "size      " << baker::format_bytes(sizes->file_bytes) << " on disk, "
+        << baker::format_bytes(sizes->raw_bytes) << " raw, compression ratio " << std::fixed
+        << std::setprecision(2)
+        << static_cast<double>(sizes->raw_bytes) / static_cast<double>(std::max<std::uint64_t>(sizes->file_bytes, 1))
+        << "x\n" << std::defaultfloat;
+  }
+  out << "metadata\n";
+  for (const auto& a : f.attributes) out << "  " << a.name << " = " << show(a.value) << "\n";
+  return kExitOk;
+}
+
+}  // namespace csef::cli

@@ -1,0 +1,78 @@
+// csef verify FILE: rebuild the analytic field from the file's metadata and compare.
+#include <iomanip>
+#include <ostream>
+
+#include "command_line.hpp"
+#include "csef/cli/field_metadata.hpp"
+#include "csef/cli/parse.hpp"
+#include "csef/cli/verify.hpp"
+#include "csef/formats/hdf5_io.hpp"
+
+namespace csef::cli {
+namespace po = boost::program_options;
+namespace {
+
+void print(std::ostream& out, const char* label, const ErrorStats& s) {
+  out << label << ": " << s.count << " points, value error max " << s.max_abs << " mean "
+      << s.mean_abs << " rad; gradient angle error max " << s.max_angle_deg << " mean "
+      << s.mean_angle_deg << " p99 " << s.p99_angle_deg << " deg (" << s.angle_count
+      << " points with a defined gradient)\n";
+}
+
+}  // namespace
+
+int run_verify(const Args& args, std::ostream& out, std::ostream& err) {
+  po::options_description desc("options");
+  desc.add_options()
+      ("file", po::value<std::string>()->required(), "baked field (.h5)")
+      ("samples,n", po::value<std::string>()->default_value("20000"),
+       "random points (and as many random cell midpoints)")
+      ("tolerance,t", po::value<std::string>(),
+       "max |value error| (rad); default: half the weighted cell diagonal + float rounding")
+      ("seed", po::value<std::string>()->default_value("1"), "random seed");
+  po::positional_options_description pos;
+  pos.add("file", 1);
+  ParsedCommand p = parse_command("verify", args, desc, pos, "FILE.h5 [options]", out, err);
+  if (p.help) return kExitOk;
+  if (!p.ok) return kExitBadInput;
+
+  VerifyOptions options;
+  Result<long long> n = parse_integer(p.vm["samples"].as<std::string>(), 1, 1'000'000'000);
+  if (!n) return err << "csef verify: --samples: " << n.error() << "\n", kExitBadInput;
+  options.samples = static_cast<std::uint64_t>(n.value());
+  Result<long long> seed = parse_integer(p.vm["seed"].as<std::string>(), 0, 1ll << 62);
+  if (!seed) return err << "csef verify: --seed: " << seed.error() << "\n", kExitBadInput;
+  options.seed = static_cast<std::uint64_t>(seed.value());
+  if (p.vm.count("tolerance")) {
+    Result<double> t = parse_real(p.vm["tolerance"].as<std::string>());
+    if (!t || t.value() < 0.0)
+      return err << "csef verify: --tolerance: "
+                 << (t ? "'" + p.vm["tolerance"].as<std::string>() + "' must be >= 0" : t.error())
+                 << "\n",
+             kExitBadInput;
+    options.tolerance = t.value();
+  }
+
+  const std::string path = p.vm["file"].as<std::string>();
+  Result<formats::FieldFile> file = formats::read_field(path);
+  if (!file) return err << "csef verify: " << file.error() << "\n", kExitBadInput;
+  if (file->kind != "csef")
+    return err << "csef verify: " << path << ": kind '" << file->kind
+               << "' is not verified by this version (expected csef)\n",
+           kExitBadInput;
+  Result<fields::CsefDefinition> field = csef_from_file(file.value());
+  if (!field) return err << "csef verify: " << path << ": " << field.error() << "\n", kExitBadInput;
+  Result<runtime::AnyGrid> grid = formats::to_runtime_grid(file.value());
+  if (!grid) return err << "csef verify: " << path << ": " << grid.error() << "\n", kExitBadInput;
+
+  const VerifyReport r = verify_csef(field.value(), grid.value(), options);
+  out << std::setprecision(4);
+  out << "verify " << path << " against the analytic CSEF from its metadata\n";
+  print(out, "  random points ", r.random_points);
+  print(out, "  cell midpoints", r.cell_midpoints);
+  out << "  tolerance " << r.tolerance << " rad (default bound " << r.bound << ")\n";
+  out << (r.passed ? "PASS" : "FAIL") << "\n";
+  return r.passed ? kExitOk : kExitCheckFailed;
+}
+
+}  // namespace csef::cli

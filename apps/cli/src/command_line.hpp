@@ -1,0 +1,27 @@
+// Shared option parsing for the subcommands: Boost.Program_options errors become one line
+// "csef <command>: <what>", and --help prints the command's usage.
+#pragma once
+
+#include <ostream>
+#include <string>
+
+#include <boost/program_options.hpp>
+
+#include "csef/cli/commands.hpp"
+
+namespace csef::cli {
+
+struct ParsedCommand {
+  boost::program_options::variables_map vm;
+  bool help = false;
+  bool ok = false;
+};
+
+/// Parses args against `desc` (+ positionals), adding --help. On error prints
+/// "csef <name>: <message>" to err and returns ok = false.
+ParsedCommand parse_command(const std::string& name, const Args& args,
+                            boost::program_options::options_description desc,
+                            const boost::program_options::positional_options_description& pos,
+                            const std::string& usage, std::ostream& out, std::ostream& err);
+
+}  // namespace csef::cli

@@ -1,0 +1,51 @@
+#include <iostream>
+#include <string>
+
+#include "csef/cli/commands.hpp"
+
+namespace csef::cli {
+
+namespace {
+constexpr const char* kUsage =
+    "usage: csef <command> [options]\n"
+    "\n"
+    "commands:\n"
+    "  bake CONFIG.ini    sample a field described by a config into an HDF5 file\n"
+    "  inspect FILE       schema, axes, metadata, statistics and size of a baked file\n"
+    "  query FILE         look up points (one per line, comma-separated) with gradients\n"
+    "  verify FILE        compare a baked file with the analytic field it was made from\n"
+    "\n"
+    "'csef <command> --help' describes a command's options.\n";
+}  // namespace
+
+int run_main(int argc, const char* const* argv, std::istream& in, std::ostream& out,
+             std::ostream& err) {
+  if (argc < 2) {
+    err << kUsage;
+    return kExitBadInput;
+  }
+  const std::string command = argv[1];
+  if (command == "--help" || command == "-h" || command == "help") {
+    out << kUsage;
+    return kExitOk;
+  }
+  if (command == "--version") {
+    out << "csef 0.1.0\n";
+    return kExitOk;
+  }
+  const Args args(argv + 2, argv + argc);
+  try {
+    if (command == "bake") return run_bake(args, out, err);
+    if (command == "inspect") return run_inspect(args, out, err);
+    if (command == "query") return run_query(args, in, out, err);
+    if (command == "verify") return run_verify(args, out, err);
+  } catch (const std::exception& e) {
+    // Libraries return errors; this is the last line of defence, never the plan.
+    err << "csef " << command << ": internal error: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  err << "csef: unknown command '" << command << "' (see csef --help)\n";
+  return kExitBadInput;
+}
+
+}  // namespace csef::cli

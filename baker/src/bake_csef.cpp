@@ -1,0 +1,74 @@
+#include "csef/baker/bake_csef.hpp"
+
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+
+#include "csef/baker/parallel_nodes.hpp"
+#include "csef/baker/progress.hpp"
+
+namespace csef::baker {
+
+std::string format_bytes(std::uint64_t bytes) {
+  const char* units[] = {"B", "KiB", "MiB", "GiB", "TiB", "PiB", "EiB"};
+  double v = static_cast<double>(bytes);
+  int u = 0;
+  while (v >= 1024.0 && u < 6) {
+    v /= 1024.0;
+    ++u;
+  }
+  char buf[32];
+  std::snprintf(buf, sizeof buf, u == 0 ? "%.0f %s" : "%.1f %s", v, units[u]);
+  return buf;
+}
+
+Result<BakedField> bake_csef(const fields::CsefDefinition& field, const GridSpec& grid,
+                             const BakeOptions& options) {
+  if (const std::string bad = fields::validate(field); !bad.empty()) return make_error(bad);
+  const int d = grid.dim();
+  if (d != field.dim())
+    return make_error("grid: " + std::to_string(d) + " axes but the field has " +
+                      std::to_string(field.dim()) + " joints");
+  const int floats = 1 + (options.store_gradient ? d : 0);
+  const std::uint64_t need = estimate_bytes(grid, floats);
+  if (need > options.max_memory)
+    return make_error("grid: " + format_bytes(need) + " needed for " +
+                      std::to_string(grid.node_count()) + " nodes, --max-memory allows " +
+                      format_bytes(options.max_memory));
+
+  BakedField out;
+  out.grid = grid;
+  const std::uint64_t n = grid.node_count();
+  out.values.resize(n);
+  if (options.store_gradient) out.gradients.resize(n * static_cast<std::uint64_t>(d));
+
+  std::atomic<std::uint64_t> inside{0}, undefined{0};
+  Progress progress("bake csef", n, Progress::should_show(options.quiet));
+  const auto t0 = std::chrono::steady_clock::now();
+  parallel_rows(grid, options.threads, progress, [&](std::uint64_t first, std::uint64_t count) {
+    fields::JointVector q(d);
+    std::uint64_t in = 0, und = 0;
+    for (std::uint64_t i = first; i < first + count; ++i) {
+      grid.node(i, q.data());
+      const fields::FieldSample s = fields::evaluate(field, q);
+      out.values[i] = static_cast<float>(s.value);
+      if (options.store_gradient)
+        for (int k = 0; k < d; ++k)
+          out.gradients[i * static_cast<std::uint64_t>(d) + k] = static_cast<float>(s.gradient[k]);
+      in += s.value <= 0.0;
+      und += s.status == fields::FieldStatus::GradientUndefined;
+    }
+    inside += in;
+    undefined += und;
+  });
+  progress.finish();
+  out.stats.seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  out.stats.nodes = n;
+  out.stats.inside_nodes = inside.load();
+  out.stats.undefined_gradient_nodes = undefined.load();
+  out.stats.threads = resolve_threads(options.threads);
+  return out;
+}
+
+}  // namespace csef::baker
