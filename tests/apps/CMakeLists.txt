@@ -1,1 +1,1 @@
-# tests for apps/ (see tests/CMakeLists.txt for csef_add_test)
+csef_add_test(cli_tests SOURCES test_parse.cpp test_config.cpp test_commands.cpp LIBS csef_cli)

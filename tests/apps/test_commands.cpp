@@ -1,0 +1,140 @@
+// The `csef` subcommands end to end: bake -> inspect -> query -> verify on the shipped
+// configs, and one clear line plus a non-zero exit for every kind of bad input.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <sstream>
+
+#include "cli_harness.hpp"
+#include "csef/fields/presets.hpp"
+#include "csef/formats/hdf5_io.hpp"
+
+using namespace csef;
+using csef::test::csef_run;
+using csef::test::line_count;
+using csef::test::scratch_dir;
+using csef::test::source_path;
+using csef::test::write_text;
+
+TEST_CASE("bake, inspect, query and verify the paper's 2-DoF config") {
+  const auto dir = scratch_dir("pipeline-2dof");
+  const std::string file = (dir / "paper_2dof.h5").string();
+  auto bake = csef_run({"bake", source_path("configs/paper_2dof.ini"), "--out", file, "--quiet"});
+  INFO(bake.err);
+  REQUIRE(bake.code == 0);
+  CHECK(bake.out.find("32761 nodes") != std::string::npos);
+
+  auto inspect = csef_run({"inspect", file});
+  REQUIRE(inspect.code == 0);
+  for (const char* s : {"kind      csef", "q1", "spacing 0.0349066", "rad", "inside Omega",
+                        "compression ratio", "region = ball", "epsilon = 0.5", "task = paper-2dof-example",
+                        "config_text = (", "tool_version"})
+    CHECK(inspect.out.find(s) != std::string::npos);
+
+  // Query: on a node the value is the analytic one; outside the grid the status says so.
+  auto query = csef_run({"query", file}, "0,0\n# a comment\n\n10,0\nnan,0\n");
+  REQUIRE(query.code == 0);
+  std::istringstream lines(query.out);
+  std::string l1, l2, l3;
+  std::getline(lines, l1);
+  std::getline(lines, l2);
+  std::getline(lines, l3);
+  CHECK(line_count(query.out) == 3);
+  const double r = std::hypot(std::numbers::pi / 4, std::numbers::pi / 3) - 0.5;
+  CHECK(std::stod(l1.substr(0, l1.find(','))) == Approx(r).epsilon(1e-6));
+  CHECK(l1.substr(l1.rfind(',') + 1) == "ok");
+  CHECK(l2.substr(l2.rfind(',') + 1) == "out_of_bounds");
+  CHECK(l3.substr(l3.rfind(',') + 1) == "invalid_input");
+  CHECK(l3.find("nan") == std::string::npos);
+
+  auto hermite = csef_run({"query", file, "--interpolation", "hermite"}, "0.1,0.2\n");
+  CHECK(hermite.code == 0);
+  CHECK(hermite.out.find(",ok") != std::string::npos);
+
+  auto verify = csef_run({"verify", file, "--samples", "5000"});
+  INFO(verify.out << verify.err);
+  CHECK(verify.code == 0);
+  CHECK(verify.out.find("PASS") != std::string::npos);
+  // An impossible tolerance fails the check with exit 1.
+  auto strict = csef_run({"verify", file, "--samples", "2000", "--tolerance", "1e-9"});
+  CHECK(strict.code == 1);
+  CHECK(strict.out.find("FAIL") != std::string::npos);
+}
+
+TEST_CASE("bake and verify the default 4-DoF upper-limb config, 1 and 2 threads identical") {
+  const auto dir = scratch_dir("pipeline-4dof");
+  const std::string a = (dir / "a.h5").string(), b = (dir / "b.h5").string();
+  const std::string config = source_path("configs/upper_limb_4dof.ini");
+  REQUIRE(csef_run({"bake", config, "--out", a, "--threads", "1", "-q"}).code == 0);
+  REQUIRE(csef_run({"bake", config, "--out", b, "--threads", "2", "-q"}).code == 0);
+  auto fa = formats::read_field(a), fb = formats::read_field(b);
+  REQUIRE(fa.ok());
+  REQUIRE(fb.ok());
+  CHECK(fa->value.data == fb->value.data);
+  CHECK(fa->gradient->data == fb->gradient->data);
+  auto verify = csef_run({"verify", a, "--samples", "5000"});
+  INFO(verify.out << verify.err);
+  CHECK(verify.code == 0);
+}
+
+TEST_CASE("bad arguments: one line naming the culprit, non-zero exit") {
+  const auto dir = scratch_dir("bad-args");
+  struct Case {
+    std::vector<std::string> args;
+    std::string expect;
+  };
+  const std::string good = source_path("configs/paper_2dof.ini");
+  const std::string junk = write_text(dir / "junk.h5", "this is not HDF5\n");
+  const std::vector<Case> cases = {
+      {{"frobnicate"}, "csef: unknown command 'frobnicate'"},
+      {{"bake"}, "csef bake: the option '--config' is required but missing"},
+      {{"bake", good, "--bogus"}, "csef bake: unrecognised option '--bogus'"},
+      {{"bake", good, "--threads", "zero"}, "csef bake: --threads: 'zero' is not a whole number"},
+      {{"bake", good, "--max-memory", "lots"}, "csef bake: --max-memory: 'lots' is not a byte count"},
+      {{"bake", (dir / "missing.ini").string()}, "cannot open config file"},
+      {{"bake", good, "--out", (dir / "x.h5").string(), "--max-memory", "1K", "-q"},
+       "--max-memory allows 1.0 KiB"},
+      {{"bake", good, "--out", "/nonexistent-dir/x.h5", "-q"}, "/nonexistent-dir"},
+      {{"inspect", (dir / "missing.h5").string()}, "missing.h5"},
+      {{"inspect", junk}, "junk.h5"},
+      {{"query", junk}, "junk.h5"},
+      {{"verify", junk}, "junk.h5"},
+      {{"verify", junk, "--samples", "-3"}, "csef verify: --samples: '-3' is out of range"},
+      {{"query", junk, "--interpolation", "cubic"}, "csef query: --interpolation 'cubic' is not linear or hermite"},
+  };
+  for (const auto& c : cases) {
+    auto r = csef_run(c.args);
+    INFO(c.args[0] << " -> " << r.err);
+    CHECK(r.code == 2);
+    CHECK(line_count(r.err) == 1);
+    CHECK(r.err.find(c.expect) != std::string::npos);
+    CHECK(r.out.empty());
+  }
+  // A refused bake writes nothing.
+  CHECK(!std::filesystem::exists(dir / "x.h5"));
+}
+
+TEST_CASE("query: bad point lines are named by line number") {
+  const auto dir = scratch_dir("bad-query");
+  const std::string file = (dir / "f.h5").string();
+  REQUIRE(csef_run({"bake", source_path("configs/paper_2dof.ini"), "--out", file, "-q"}).code == 0);
+  auto r = csef_run({"query", file}, "0,0\n1,2,3\n");
+  CHECK(r.code == 2);
+  CHECK(r.err == "csef query: stdin line 2: 3 coordinates, the field has 2\n");
+  r = csef_run({"query", file}, "0,zero\n");
+  CHECK(r.err == "csef query: stdin line 1: 'zero' is not a number\n");
+  r = csef_run({"query", file, "--points", (dir / "none.csv").string()});
+  CHECK(r.code == 2);
+  CHECK(r.err.find("none.csv: cannot open") != std::string::npos);
+}
+
+TEST_CASE("--help everywhere") {
+  for (const char* cmd : {"bake", "inspect", "query", "verify"}) {
+    auto r = csef_run({cmd, "--help"});
+    CHECK(r.code == 0);
+    CHECK(r.out.find(std::string("usage: csef ") + cmd) != std::string::npos);
+  }
+  auto top = csef_run({"--help"});
+  CHECK(top.code == 0);
+  CHECK(top.out.find("commands:") != std::string::npos);
+}

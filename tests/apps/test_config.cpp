@@ -1,0 +1,83 @@
+// Config errors are one line naming the file, the key and the value.
+#include <catch2/catch.hpp>
+
+#include <numbers>
+
+#include "cli_harness.hpp"
+#include "csef/cli/bake_config.hpp"
+
+using namespace csef;
+using csef::test::scratch_dir;
+using csef::test::write_text;
+
+namespace {
+const std::string kGood =
+    "[field]\nmodel = planar2\n[task]\nregion = ball\nq_opt = pi/4, -pi/3\nepsilon = 0.5\n"
+    "weights = 1, 1\n[grid]\npoints = 11\n";
+
+std::string config_error(const std::string& text) {
+  const auto dir = scratch_dir("config");
+  const std::string path = write_text(dir / "c.ini", text);
+  auto c = cli::load_bake_config(path);
+  REQUIRE(!c.ok());
+  return c.error().substr(path.size() + 2);  // strip "<path>: "
+}
+}  // namespace
+
+TEST_CASE("config: the shipped configs load with the paper's parameters") {
+  auto c2 = cli::load_bake_config(test::source_path("configs/paper_2dof.ini"));
+  REQUIRE(c2.ok());
+  CHECK(c2->model == "planar2");
+  CHECK(c2->csef.region.epsilon == 0.5);
+  CHECK(c2->csef.region.center[0] == std::numbers::pi / 4);
+  CHECK(c2->points == std::vector<int>{181, 181});
+  CHECK(c2->text.find("[task]") != std::string::npos);
+  auto c4 = cli::load_bake_config(test::source_path("configs/upper_limb_4dof.ini"));
+  REQUIRE(c4.ok());
+  CHECK(c4->csef.weights[3] == 2.0);
+  CHECK(c4->points.size() == 4);
+}
+
+TEST_CASE("config: a good minimal config; one count applies to every axis") {
+  const auto dir = scratch_dir("config-good");
+  auto c = cli::load_bake_config(write_text(dir / "c.ini", kGood));
+  REQUIRE(c.ok());
+  CHECK(c->points == std::vector<int>{11, 11});
+}
+
+TEST_CASE("config: every bad input names the key and the value") {
+  CHECK(config_error(kGood + "[grid]\nbogus = 1\n") == "unknown key 'grid.bogus'");
+  CHECK(config_error("[nosuch]\nkey = 1\n") == "unknown key 'nosuch.key'");
+  CHECK(config_error(kGood + "[task]\nepsilon = 0.2\n") == "key 'task.epsilon' given more than once");
+  std::string bad = kGood;
+  bad.replace(bad.find("epsilon = 0.5"), 13, "epsilon = abc");
+  CHECK(config_error(bad) == "task.epsilon = 'abc': 'abc' is not a number");
+  bad = kGood;
+  bad.replace(bad.find("weights = 1, 1"), 14, "weights = 1, 1, 1");
+  CHECK(config_error(bad) == "task.weights = '1, 1, 1': 3 entries, model planar2 has 2 joints");
+  bad = kGood;
+  bad.replace(bad.find("weights = 1, 1"), 14, "weights = 1, -1");
+  CHECK(config_error(bad) == "task.weights = '1, -1': weights must be positive");
+  bad = kGood;
+  bad.replace(bad.find("model = planar2"), 15, "model = octopus");
+  CHECK(config_error(bad) == "field.model = 'octopus': unknown model (expected planar2 or upper_limb4)");
+  bad = kGood;
+  bad.replace(bad.find("points = 11"), 11, "points = 1");
+  CHECK(config_error(bad) == "grid.points = '1': '1' is out of range [2, 1048576]");
+  bad = kGood;
+  bad.replace(bad.find("epsilon = 0.5\n"), 14, "");
+  CHECK(config_error(bad) == "missing task.epsilon (a ball region needs its radius)");
+  CHECK(config_error("[task]\nregion = ball\n") == "missing field.model (planar2 or upper_limb4)");
+  bad = kGood;
+  bad.replace(bad.find("region = ball"), 13, "region = blob");
+  CHECK(config_error(bad) == "task.region = 'blob': unknown region (expected point, ball or box)");
+  CHECK(config_error(kGood + "[subject]\narm = middle\n") == "subject.arm = 'middle': expected right or left");
+  CHECK(config_error(kGood + "[subject]\nlower = 0, 0\nupper = 1, -1\n") ==
+        "subject joint limits: joint 2 needs lower < upper");
+  CHECK(config_error(kGood + "[field]\nsigned = perhaps\n") == "field.signed = 'perhaps': 'perhaps' is not true or false");
+}
+
+TEST_CASE("config: a missing file is one line") {
+  auto c = cli::load_bake_config("/nonexistent/dir/c.ini");
+  CHECK(c.error() == "/nonexistent/dir/c.ini: cannot open config file");
+}
