@@ -13,6 +13,7 @@
 
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include <Eigen/Core>
@@ -33,7 +34,7 @@ enum class Interpolation : std::uint8_t {
 /// Result of one query. All members are always finite.
 template <int D>
 struct Sample {
-  double value = 0.0;                                                ///< field units
+  double value = 0.0;                                                          ///< field units
   Eigen::Matrix<double, D, 1> gradient = Eigen::Matrix<double, D, 1>::Zero();  ///< per axis unit
   Status status = Status::NotLoaded;
 };
@@ -77,9 +78,16 @@ class Grid {
   double max_value() const noexcept { return max_value_; }
 
  private:
+  // The shared query path: empty/NaN/out-of-bounds rules around one in-box kernel.
+  template <bool kHermite>
+  Sample<D> evaluate(const Point& q) const noexcept;
+
   std::array<Axis, D> axes_{};
   std::array<std::size_t, D> strides_{};
   std::array<double, D> inv_spacing_{};
+  std::array<double, D> spacing_{};
+  std::array<double, D> x_max_{};   // count - 1: the largest cell coordinate
+  std::array<int, D> last_cell_{};  // count - 2: the largest cell index
   std::vector<float> values_;
   std::vector<float> gradients_;
   double max_value_ = 0.0;

@@ -1,0 +1,174 @@
+// Template definitions of Grid<D> (included at the end of grid.hpp; do not include directly).
+//
+// Grid<1..7> are explicitly instantiated in libcsef_runtime (src/grid.cpp) and declared
+// extern below, so consumers do not recompile the kernels; the code stays here so that the
+// hot path is visible to the compiler in the library and header-only use remains possible.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+#include <utility>
+
+#include "csef/runtime/detail/hermite_kernel.hpp"
+#include "csef/runtime/detail/linear_kernel.hpp"
+#include "csef/runtime/grid.hpp"
+
+namespace csef::runtime {
+namespace detail {
+
+/// Dimension-independent validation behind Grid<D>::create (defined in src/grid.cpp).
+/// Returns the first fault as one line, e.g. "axis 2: count 1 < 2".
+Result<void> validate_grid(const Axis* axes, int dim, const std::vector<float>& values,
+                           const std::vector<float>& gradients);
+
+/// An out-of-bounds extension can overflow only for absurd distances (|q| ~ 1e308); the
+/// contract says every output is finite, so it saturates (+max when inf - inf made a NaN).
+inline double saturate(double v) noexcept {
+  if (std::isfinite(v)) return v;
+  return v < 0.0 ? -std::numeric_limits<double>::max() : std::numeric_limits<double>::max();
+}
+
+}  // namespace detail
+
+template <int D>
+Result<Grid<D>> Grid<D>::create(const std::array<Axis, D>& axes, std::vector<float> values,
+                                std::vector<float> gradients) {
+  if (Result<void> valid = detail::validate_grid(axes.data(), D, values, gradients); !valid) {
+    return make_error(valid.error());
+  }
+  Grid grid;
+  grid.axes_ = axes;
+  std::size_t stride = 1;
+  for (int k = D - 1; k >= 0; --k) {  // row-major: axis D-1 is contiguous
+    grid.strides_[k] = stride;
+    stride *= static_cast<std::size_t>(axes[k].count);
+    grid.spacing_[k] = axes[k].spacing();
+    grid.inv_spacing_[k] = 1.0 / grid.spacing_[k];
+    grid.x_max_[k] = static_cast<double>(axes[k].count - 1);
+    grid.last_cell_[k] = axes[k].count - 2;
+  }
+  grid.max_value_ = static_cast<double>(*std::max_element(values.begin(), values.end()));
+  grid.values_ = std::move(values);
+  grid.gradients_ = std::move(gradients);
+  return grid;
+}
+
+template <int D>
+template <bool kHermite>
+Sample<D> Grid<D>::evaluate(const Point& q) const noexcept {
+  Sample<D> s;
+  if (values_.empty()) return s;  // value 0, gradient 0, NotLoaded
+
+  bool finite = true;
+  for (int k = 0; k < D; ++k) finite &= std::isfinite(q[k]);
+  if (!finite) {
+    s.value = max_value_;
+    s.status = Status::InvalidInput;
+    return s;
+  }
+
+  // Clamp into the box and locate the cell. Branch-free: max/min instructions, a
+  // truncating conversion (x >= 0, so it is floor) and an integer min for the last node.
+  Point qc;
+  bool inside = true;
+  std::size_t node = 0;
+  std::array<double, D> t;
+  for (int k = 0; k < D; ++k) {
+    const double c = std::min(std::max(q[k], axes_[k].min), axes_[k].max);
+    inside &= (c == q[k]);
+    qc[k] = c;
+    const double x = std::min((c - axes_[k].min) * inv_spacing_[k], x_max_[k]);
+    const int i = std::min(static_cast<int>(x), last_cell_[k]);
+    t[k] = x - static_cast<double>(i);
+    node += static_cast<std::size_t>(i) * strides_[k];
+  }
+
+  if constexpr (kHermite) {
+    std::array<detail::HermiteBasis, D> basis;
+    for (int k = 0; k < D; ++k) basis[k] = detail::hermite_basis(t[k], spacing_[k]);
+    const detail::HermitePartial<D, 0> r = detail::reduce_hermite<D, 0>(
+        values_.data(), gradients_.data(), node, strides_.data(), basis.data());
+    s.value = r.a;
+    for (int k = 0; k < D; ++k) s.gradient[k] = r.da[k] * inv_spacing_[k];
+  } else {
+    const detail::LinearPartial<D, 0> r =
+        detail::reduce_linear<D, 0>(values_.data() + node, strides_.data(), t.data());
+    s.value = r.value;
+    for (int k = 0; k < D; ++k) s.gradient[k] = r.dt[k] * inv_spacing_[k];
+  }
+
+  if (inside) {
+    s.status = Status::Ok;
+  } else {
+    // First-order extension from the nearest box point: continuous in value at the box
+    // surface, and the gradient keeps pointing the way the field rises inside.
+    double v = s.value;
+    for (int k = 0; k < D; ++k) v += s.gradient[k] * (q[k] - qc[k]);
+    s.value = detail::saturate(v);
+    s.status = Status::OutOfBounds;
+  }
+  return s;
+}
+
+template <int D>
+Sample<D> Grid<D>::sample(const Point& q) const noexcept {
+  return mode_ == Interpolation::CubicHermite ? evaluate<true>(q) : evaluate<false>(q);
+}
+
+template <int D>
+Sample<D> Grid<D>::sample_multilinear(const Point& q) const noexcept {
+  return evaluate<false>(q);
+}
+
+template <int D>
+Sample<D> Grid<D>::sample_hermite(const Point& q) const noexcept {
+  return gradients_.empty() ? evaluate<false>(q) : evaluate<true>(q);
+}
+
+template <int D>
+void Grid<D>::sample_batch(const double* q, std::size_t n, double* values, double* gradients,
+                           Status* status) const noexcept {
+  for (std::size_t i = 0; i < n; ++i) {
+    Sample<D> s;
+    if (q != nullptr) {
+      s = sample(Eigen::Map<const Point>(q + i * D));
+    } else if (!empty()) {  // no coordinates at all: an invalid query, answered as NaN is
+      s.value = max_value_;
+      s.status = Status::InvalidInput;
+    }
+    if (values != nullptr) values[i] = s.value;
+    if (gradients != nullptr) {
+      Eigen::Map<Point> out(gradients + i * D);
+      out = s.gradient;
+    }
+    if (status != nullptr) status[i] = s.status;
+  }
+}
+
+template <int D>
+Result<void> Grid<D>::set_interpolation(Interpolation mode) {
+  switch (mode) {
+    case Interpolation::Multilinear:
+      mode_ = mode;
+      return {};
+    case Interpolation::CubicHermite:
+      if (gradients_.empty()) {
+        return make_error("interpolation: cubic Hermite needs node gradients; this grid has none");
+      }
+      mode_ = mode;
+      return {};
+  }
+  return make_error("interpolation: unknown mode " + std::to_string(static_cast<int>(mode)));
+}
+
+extern template class Grid<1>;
+extern template class Grid<2>;
+extern template class Grid<3>;
+extern template class Grid<4>;
+extern template class Grid<5>;
+extern template class Grid<6>;
+extern template class Grid<7>;
+
+}  // namespace csef::runtime
