@@ -74,8 +74,6 @@ bool read(const Reader& r, const std::string& key, T& out, Parse parse, std::opt
   return true;
 }
 
-Result<std::vector<double>> joint_list(const std::string& s) { return parse_real_list(s); }
-
 }  // namespace
 
 Result<BakeConfig> load_bake_config(const std::string& path) {
