@@ -3,6 +3,7 @@
 // and no mathematics beyond what validation needs.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -10,6 +11,7 @@
 #include <vector>
 
 #include "csef/runtime/axis.hpp"
+#include "csef/runtime/result.hpp"
 
 namespace csef::formats {
 
@@ -17,6 +19,8 @@ namespace csef::formats {
 inline constexpr std::int64_t kSchemaVersion = 1;
 /// Value of the root attribute "csef_schema".
 inline constexpr const char* kSchemaName = "csef-field";
+/// Axis count limit of a field file (equal to runtime::kMaxDim).
+inline constexpr int kMaxAxes = 7;
 
 /// One grid axis with its CF description. Becomes a 1-D float64 coordinate dataset named
 /// `name`, attached to every layer as an HDF5 dimension scale.
@@ -54,9 +58,23 @@ struct FieldFile {
   std::vector<Layer> extra_layers;    ///< kind-specific layers (e.g. TSEF q_star)
   std::vector<Attribute> attributes;  ///< metadata written as root attributes
 
+  /// Product of the axis counts (0 without axes; saturates at SIZE_MAX instead of wrapping).
   std::size_t node_count() const noexcept;
   /// Attribute by name, or nullptr.
   const Attribute* find_attribute(const std::string& name) const noexcept;
+  /// Layer by dataset name ("value", "gradient" or an extra layer), or nullptr.
+  const Layer* find_layer(const std::string& name) const noexcept;
 };
+
+/// True for a valid dataset name (axes, layers): [A-Za-z_][A-Za-z0-9_]*, 1..64 characters.
+bool is_valid_dataset_name(const std::string& name) noexcept;
+/// True for a valid attribute name: [A-Za-z_][A-Za-z0-9_.-]*, 1..64 characters.
+bool is_valid_attribute_name(const std::string& name) noexcept;
+
+/// Checks every rule write_field enforces (docs/formats.md, "Validation"): 1..7 valid axes,
+/// valid unique non-reserved names, value/gradient naming and component counts, layer sizes
+/// = nodes x components, finite data, attribute names/values. The error is one line without
+/// a path, e.g. "layer 'value' has 99 values, expected 100 (100 nodes x 1 component)".
+Result<void> validate_field(const FieldFile& field);
 
 }  // namespace csef::formats

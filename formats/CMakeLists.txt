@@ -1,0 +1,48 @@
+# csef::formats: file formats for baked fields. The csef HDF5 schema (docs/formats.md) lives
+# in src/*.cpp, one concept per file. HDF5 is a PRIVATE dependency: it appears neither in the
+# public headers nor in the link interface, so consumers of csef::formats need only
+# csef::runtime. (Room is left for other formats, e.g. OctoMap files, as further sources.)
+add_library(csef_formats
+  # the in-memory model and its validation
+  src/field_file.cpp
+  src/validate.cpp
+  src/checksum.cpp
+  # HDF5 building blocks
+  src/hdf5_error.cpp
+  src/attributes.cpp
+  src/chunking.cpp
+  src/atomic_file.cpp
+  src/open_file.cpp
+  # the csef HDF5 schema
+  src/schema_writer.cpp
+  src/schema_reader.cpp
+  src/write_field.cpp
+  src/file_sizes.cpp
+  src/runtime_grid.cpp)
+add_library(csef::formats ALIAS csef_formats)
+set_target_properties(csef_formats PROPERTIES EXPORT_NAME formats OUTPUT_NAME csef_formats)
+target_include_directories(csef_formats
+  PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+  PRIVATE
+    ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(csef_formats PUBLIC csef::runtime)
+
+# HDF5 C + high level (H5DS dimension scales): imported targets when FindHDF5 provides them
+# (CMake >= 3.19), the classic variables otherwise. PRIVATE: a shared csef_formats carries
+# HDF5 in neither its headers nor its exported link interface.
+if(TARGET hdf5::hdf5 AND TARGET hdf5::hdf5_hl)
+  target_link_libraries(csef_formats PRIVATE hdf5::hdf5_hl hdf5::hdf5)
+else()
+  target_include_directories(csef_formats SYSTEM PRIVATE ${HDF5_INCLUDE_DIRS})
+  target_compile_definitions(csef_formats PRIVATE ${HDF5_DEFINITIONS})
+  target_link_libraries(csef_formats PRIVATE ${HDF5_HL_LIBRARIES} ${HDF5_C_LIBRARIES})
+endif()
+csef_target_warnings(csef_formats)
+
+install(TARGETS csef_formats EXPORT csefTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

@@ -1,0 +1,34 @@
+// Names of the csef HDF5 schema (docs/formats.md), for code that inspects files directly
+// (tests, `csef inspect`). write_field/read_field are the normal way to use the schema.
+#pragma once
+
+#include <string>
+
+namespace csef::formats::schema {
+
+// Root attributes written by write_field. They are reserved: FieldFile::attributes may not
+// use these names, and read_field consumes them (they are not returned in attributes).
+inline constexpr const char* kSchemaAttr = "csef_schema";          ///< string, kSchemaName
+inline constexpr const char* kVersionAttr = "csef_schema_version";  ///< int64, kSchemaVersion
+inline constexpr const char* kKindAttr = "kind";                   ///< string, FieldFile::kind
+inline constexpr const char* kConventionsAttr = "Conventions";     ///< string, kConventions
+inline constexpr const char* kAxesAttr = "csef_axes";    ///< string[D], axis names, axis 0 first
+inline constexpr const char* kLayersAttr = "csef_layers";  ///< string[L], layer dataset names
+inline constexpr const char* kConventions = "CF-1.8";
+
+// Attributes of the coordinate and layer datasets.
+inline constexpr const char* kUnitsAttr = "units";          ///< string (CF)
+inline constexpr const char* kLongNameAttr = "long_name";   ///< string (CF)
+inline constexpr const char* kChecksumAttr = "checksum";    ///< string, layers only
+
+// Fixed layer names.
+inline constexpr const char* kValueLayer = "value";
+inline constexpr const char* kGradientLayer = "gradient";
+
+/// True for names write_field reserves at the root: the attributes above.
+bool is_reserved_attribute(const std::string& name) noexcept;
+/// True for dataset names reserved for component dimension scales: "component" and
+/// "component_<digits>".
+bool is_reserved_dataset(const std::string& name) noexcept;
+
+}  // namespace csef::formats::schema

@@ -1,0 +1,45 @@
+// HDF5 keeps a stack of errors from the API call down to the function that detected the
+// fault. The innermost entry names the actual cause ("truncated file", "addr overflow"), the
+// outer ones mostly repeat "unable to open file"; one line with the cause is what a user of
+// `csef inspect` can act on.
+#include "hdf5_error.hpp"
+
+#include <hdf5.h>
+
+namespace csef::formats::detail {
+namespace {
+
+herr_t take_innermost(unsigned n, const H5E_error2_t* err, void* out) {
+  // Walking upward, entry 0 is the innermost one.
+  if (n == 0 && err != nullptr && err->desc != nullptr) {
+    *static_cast<std::string*>(out) = err->desc;
+  }
+  return 0;
+}
+
+}  // namespace
+
+std::string hdf5_error_detail() {
+  std::string detail;
+  // H5Eget_current_stack copies the stack and clears it, so walking does not disturb it.
+  const hid_t stack = H5Eget_current_stack();
+  if (stack < 0) return detail;
+  H5Ewalk2(stack, H5E_WALK_UPWARD, take_innermost, &detail);
+  H5Eclose_stack(stack);
+  // Some descriptions embed ctime() output and so a newline; errors are one line.
+  std::string line;
+  for (char c : detail) {
+    const bool space = c == '\n' || c == '\r' || c == '\t' || c == ' ';
+    if (space && (line.empty() || line.back() == ' ')) continue;
+    line.push_back(space ? ' ' : c);
+  }
+  while (!line.empty() && line.back() == ' ') line.pop_back();
+  return line;
+}
+
+Error hdf5_error(const std::string& what) {
+  const std::string detail = hdf5_error_detail();
+  return make_error(detail.empty() ? what : what + " (HDF5: " + detail + ")");
+}
+
+}  // namespace csef::formats::detail

@@ -1,0 +1,248 @@
+// The schema writer. Objects are written in the order a reader needs them: root attributes,
+// coordinate datasets (dimension scales), component scales, then the layers, each of which
+// is attached to the scales of its dimensions so netCDF-4/xarray see named dimensions.
+#include "schema_writer.hpp"
+
+#include <hdf5_hl.h>
+
+#include <algorithm>
+#include <map>
+#include <vector>
+
+#include "attributes.hpp"
+#include "chunking.hpp"
+#include "csef/formats/checksum.hpp"
+#include "csef/formats/schema.hpp"
+#include "hdf5_error.hpp"
+#include "hdf5_handle.hpp"
+
+namespace csef::formats::detail {
+namespace {
+
+std::vector<const Layer*> layers_of(const FieldFile& field) {
+  std::vector<const Layer*> layers{&field.value};
+  if (field.gradient) layers.push_back(&*field.gradient);
+  for (const Layer& l : field.extra_layers) layers.push_back(&l);
+  return layers;
+}
+
+// Creation-time properties shared by every dataset: no modification times, so writing the
+// same field twice gives the same bytes (reproducible bakes, diffable files).
+Result<PlistHandle> dataset_properties() {
+  PlistHandle dcpl(H5Pcreate(H5P_DATASET_CREATE));
+  if (!dcpl || H5Pset_obj_track_times(dcpl.get(), false) < 0) {
+    return hdf5_error("cannot create dataset properties");
+  }
+  return dcpl;
+}
+
+Result<DatasetHandle> create_dataset(hid_t file, const std::string& name, hid_t file_type,
+                                     const std::vector<hsize_t>& dims, hid_t dcpl) {
+  DataspaceHandle space(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr));
+  if (!space) return hdf5_error("cannot create the dataspace of '" + name + "'");
+  DatasetHandle ds(
+      H5Dcreate2(file, name.c_str(), file_type, space.get(), H5P_DEFAULT, dcpl, H5P_DEFAULT));
+  if (!ds) return hdf5_error("cannot create dataset '" + name + "'");
+  return ds;
+}
+
+Result<void> write_text(hid_t obj, const std::string& what, const char* attr,
+                        const std::string& text) {
+  if (auto r = write_attribute(obj, attr, text); !r) return make_error(what + ": " + r.error());
+  return {};
+}
+
+Result<void> write_root_attributes(hid_t file, const FieldFile& field,
+                                   const std::vector<const Layer*>& layers) {
+  std::vector<std::string> axis_names;
+  for (const AxisInfo& a : field.axes) axis_names.push_back(a.name);
+  std::vector<std::string> layer_names;
+  for (const Layer* l : layers) layer_names.push_back(l->name);
+
+  const Attribute fixed[] = {
+      {schema::kSchemaAttr, std::string(kSchemaName)},
+      {schema::kVersionAttr, kSchemaVersion},
+      {schema::kKindAttr, field.kind},
+      {schema::kConventionsAttr, std::string(schema::kConventions)},
+      {schema::kAxesAttr, axis_names},
+      {schema::kLayersAttr, layer_names},
+  };
+  for (const Attribute& a : fixed) {
+    if (auto r = write_attribute(file, a.name, a.value); !r) return make_error("root " + r.error());
+  }
+  for (const Attribute& a : field.attributes) {
+    if (auto r = write_attribute(file, a.name, a.value); !r) return make_error("root " + r.error());
+  }
+  return {};
+}
+
+// One 1-D float64 coordinate variable per axis, made a dimension scale named after the axis.
+Result<DatasetHandle> write_coordinate(hid_t file, const AxisInfo& a, hid_t dcpl) {
+  const std::string what = "axis '" + a.name + "'";
+  const auto n = static_cast<std::size_t>(a.axis.count);
+  std::vector<double> coords(n);
+  for (std::size_t i = 0; i < n; ++i) coords[i] = a.axis.node(static_cast<int>(i));
+  coords[n - 1] = a.axis.max;  // exact, so min/max/count round-trip bit for bit
+
+  auto ds = create_dataset(file, a.name, H5T_IEEE_F64LE, {n}, dcpl);
+  if (!ds) return make_error(ds.error());
+  if (H5Dwrite(ds->get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, coords.data()) < 0) {
+    return hdf5_error(what + ": cannot write the coordinates");
+  }
+  if (auto r = write_text(ds->get(), what, schema::kUnitsAttr, a.units); !r) return make_error(r.error());
+  if (auto r = write_text(ds->get(), what, schema::kLongNameAttr, a.long_name); !r) {
+    return make_error(r.error());
+  }
+  if (H5DSset_scale(ds->get(), a.name.c_str()) < 0) {
+    return hdf5_error(what + ": cannot make the coordinates a dimension scale");
+  }
+  return ds;
+}
+
+// Name of the scale for a trailing components dimension of size c: "component" when all
+// multi-component layers agree on c, else "component_<c>" (one scale per distinct size).
+std::string component_scale_name(int c, std::size_t distinct_sizes) {
+  return distinct_sizes == 1 ? "component" : "component_" + std::to_string(c);
+}
+
+Result<DatasetHandle> write_component_scale(hid_t file, const std::string& name, int c,
+                                            hid_t dcpl) {
+  std::vector<int> index(static_cast<std::size_t>(c));
+  for (int i = 0; i < c; ++i) index[static_cast<std::size_t>(i)] = i;
+  auto ds = create_dataset(file, name, H5T_STD_I32LE, {static_cast<hsize_t>(c)}, dcpl);
+  if (!ds) return make_error(ds.error());
+  if (H5Dwrite(ds->get(), H5T_NATIVE_INT, H5S_ALL, H5S_ALL, H5P_DEFAULT, index.data()) < 0) {
+    return hdf5_error("cannot write dataset '" + name + "'");
+  }
+  if (auto r = write_text(ds->get(), name, schema::kUnitsAttr, "1"); !r) {
+    return make_error(r.error());
+  }
+  if (auto r = write_text(ds->get(), name, schema::kLongNameAttr, "component index"); !r) {
+    return make_error(r.error());
+  }
+  if (H5DSset_scale(ds->get(), name.c_str()) < 0) {
+    return hdf5_error("cannot make '" + name + "' a dimension scale");
+  }
+  return ds;
+}
+
+// One scale per distinct component count > 1, keyed by that count.
+Result<void> write_component_scales(hid_t file, const std::vector<const Layer*>& layers,
+                                    hid_t dcpl, std::map<int, DatasetHandle>& scales) {
+  std::vector<int> sizes;
+  for (const Layer* l : layers) {
+    if (l->components > 1 &&
+        std::find(sizes.begin(), sizes.end(), l->components) == sizes.end()) {
+      sizes.push_back(l->components);
+    }
+  }
+  for (int c : sizes) {
+    auto ds = write_component_scale(file, component_scale_name(c, sizes.size()), c, dcpl);
+    if (!ds) return make_error(ds.error());
+    scales.emplace(c, std::move(ds).value());
+  }
+  return {};
+}
+
+Result<void> write_layer(hid_t file, const Layer& l, const std::vector<DatasetHandle>& coords,
+                         const std::map<int, DatasetHandle>& component_scales,
+                         const WriteOptions& options) {
+  const std::string what = "layer '" + l.name + "'";
+  std::vector<hsize_t> dims;
+  for (const DatasetHandle& c : coords) {
+    DataspaceHandle s(H5Dget_space(c.get()));
+    hsize_t n = 0;
+    if (!s || H5Sget_simple_extent_dims(s.get(), &n, nullptr) != 1) {
+      return hdf5_error(what + ": cannot size the layer");
+    }
+    dims.push_back(n);
+  }
+  if (l.components > 1) dims.push_back(static_cast<hsize_t>(l.components));
+
+  auto dcpl = dataset_properties();
+  if (!dcpl) return make_error(dcpl.error());
+  const std::vector<std::uint64_t> dims64(dims.begin(), dims.end());
+  const std::vector<std::uint64_t> chunk64 = chunk_shape(dims64, sizeof(float));
+  const std::vector<hsize_t> chunk(chunk64.begin(), chunk64.end());
+  // Shuffle groups the bytes of the floats by significance, which deflate then compresses
+  // far better than interleaved float bytes (smooth fields share exponent bytes).
+  if (H5Pset_chunk(dcpl->get(), static_cast<int>(chunk.size()), chunk.data()) < 0 ||
+      H5Pset_shuffle(dcpl->get()) < 0 ||
+      (options.deflate_level > 0 &&
+       H5Pset_deflate(dcpl->get(), static_cast<unsigned>(options.deflate_level)) < 0) ||
+      H5Pset_fill_time(dcpl->get(), H5D_FILL_TIME_NEVER) < 0) {
+    return hdf5_error(what + ": cannot set up chunking and compression");
+  }
+
+  auto ds = create_dataset(file, l.name, H5T_IEEE_F32LE, dims, dcpl->get());
+  if (!ds) return make_error(ds.error());
+  if (H5Dwrite(ds->get(), H5T_NATIVE_FLOAT, H5S_ALL, H5S_ALL, H5P_DEFAULT, l.data.data()) < 0) {
+    return hdf5_error(what + ": cannot write the data");
+  }
+  if (auto r = write_text(ds->get(), what, schema::kUnitsAttr, l.units); !r) return make_error(r.error());
+  if (auto r = write_text(ds->get(), what, schema::kLongNameAttr, l.long_name); !r) {
+    return make_error(r.error());
+  }
+  if (auto r = write_text(ds->get(), what, schema::kChecksumAttr, layer_checksum(l.data)); !r) {
+    return make_error(r.error());
+  }
+  for (std::size_t d = 0; d < coords.size(); ++d) {
+    if (H5DSattach_scale(ds->get(), coords[d].get(), static_cast<unsigned>(d)) < 0) {
+      return hdf5_error(what + ": cannot attach dimension scale " + std::to_string(d));
+    }
+  }
+  if (l.components > 1) {
+    const DatasetHandle& scale = component_scales.at(l.components);
+    if (H5DSattach_scale(ds->get(), scale.get(), static_cast<unsigned>(coords.size())) < 0) {
+      return hdf5_error(what + ": cannot attach the component dimension scale");
+    }
+  }
+  if (!ds->close()) return hdf5_error(what + ": cannot close the dataset");
+  return {};
+}
+
+Result<void> write_contents(hid_t file, const FieldFile& field, const WriteOptions& options) {
+  const std::vector<const Layer*> layers = layers_of(field);
+  if (auto r = write_root_attributes(file, field, layers); !r) return r;
+  auto dcpl = dataset_properties();
+  if (!dcpl) return make_error(dcpl.error());
+  std::vector<DatasetHandle> coords;
+  for (const AxisInfo& a : field.axes) {
+    auto ds = write_coordinate(file, a, dcpl->get());
+    if (!ds) return make_error(ds.error());
+    coords.push_back(std::move(ds.value()));
+  }
+  std::map<int, DatasetHandle> scales;
+  if (auto r = write_component_scales(file, layers, dcpl->get(), scales); !r) return r;
+  for (const Layer* l : layers) {
+    if (auto r = write_layer(file, *l, coords, scales, options); !r) return r;
+  }
+  return {};
+}
+
+}  // namespace
+
+Result<void> write_schema_file(const std::string& file, const FieldFile& field,
+                               const WriteOptions& options) {
+  if (options.deflate_level > 0 && H5Zfilter_avail(H5Z_FILTER_DEFLATE) <= 0) {
+    return make_error("this HDF5 library has no deflate (zlib) filter; use deflate_level 0");
+  }
+  // Track attribute and link creation order so read_field returns attributes and layers in
+  // the order they were given (HDF5 otherwise lists them by name).
+  PlistHandle fcpl(H5Pcreate(H5P_FILE_CREATE));
+  constexpr unsigned kOrder = H5P_CRT_ORDER_TRACKED | H5P_CRT_ORDER_INDEXED;
+  if (!fcpl || H5Pset_attr_creation_order(fcpl.get(), kOrder) < 0 ||
+      H5Pset_link_creation_order(fcpl.get(), kOrder) < 0) {
+    return hdf5_error("cannot create file properties");
+  }
+  FileHandle f(H5Fcreate(file.c_str(), H5F_ACC_EXCL, fcpl.get(), H5P_DEFAULT));
+  if (!f) return hdf5_error("cannot create the temporary file '" + file + "'");
+  // Every object handle lives inside write_contents and is closed when it returns, so the
+  // H5Fclose below really closes (and finishes writing) the file.
+  if (auto r = write_contents(f.get(), field, options); !r) return r;
+  if (H5Fflush(f.get(), H5F_SCOPE_GLOBAL) < 0) return hdf5_error("cannot flush the file");
+  if (!f.close()) return hdf5_error("cannot close the file");
+  return {};
+}
+
+}  // namespace csef::formats::detail
