@@ -72,8 +72,8 @@ Result<void> AtomicFile::commit() {
     return make_error(target_ + ": cannot sync the temporary file: " + r.error());
   }
   if (::rename(temp_.c_str(), target_.c_str()) != 0) {
-    return make_error(target_ + ": cannot rename the temporary file into place: " +
-                      std::strerror(errno));
+    return make_error(target_ +
+                      ": cannot rename the temporary file into place: " + std::strerror(errno));
   }
   armed_ = false;
   // Make the rename itself durable. Best effort: some file systems refuse fsync on a

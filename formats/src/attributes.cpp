@@ -32,8 +32,8 @@ Result<DataspaceHandle> make_space(bool scalar, std::size_t n) {
   return s;
 }
 
-Result<void> create_and_write(hid_t obj, const std::string& name, hid_t file_type,
-                              hid_t mem_type, bool scalar, std::size_t n, const void* buf) {
+Result<void> create_and_write(hid_t obj, const std::string& name, hid_t file_type, hid_t mem_type,
+                              bool scalar, std::size_t n, const void* buf) {
   auto space = make_space(scalar, n);
   if (!space) return make_error(space.error());
   AttributeHandle a(
@@ -46,8 +46,8 @@ Result<void> create_and_write(hid_t obj, const std::string& name, hid_t file_typ
   return {};
 }
 
-Result<void> write_strings(hid_t obj, const std::string& name,
-                           const std::vector<std::string>& v, bool scalar) {
+Result<void> write_strings(hid_t obj, const std::string& name, const std::vector<std::string>& v,
+                           bool scalar) {
   auto t = vlen_string_type(H5T_CSET_UTF8);
   if (!t) return make_error(t.error());
   std::vector<const char*> ptrs;
@@ -72,7 +72,7 @@ Result<std::vector<std::string>> read_strings(hid_t attr, hid_t file_type, hid_t
     }
     out.reserve(n);
     for (char* p : buf) out.emplace_back(p != nullptr ? p : "");
-    // HDF5 allocated the strings; give them back with HDF5's allocator.
+      // HDF5 allocated the strings; give them back with HDF5's allocator.
 #if H5_VERSION_GE(1, 12, 0)
     H5Treclaim(mem->get(), space, H5P_DEFAULT, buf.data());
 #else

@@ -106,7 +106,8 @@ Result<AxisInfo> read_axis(hid_t file, const std::string& name) {
     return make_error(what + " has " + std::to_string(n) + " coordinates; need 2 to " +
                       std::to_string(INT_MAX));
   }
-  if (auto r = require_float(ds->get(), what + ": coordinate dataset"); !r) return make_error(r.error());
+  if (auto r = require_float(ds->get(), what + ": coordinate dataset"); !r)
+    return make_error(r.error());
   if (auto r = check_storage(ds->get(), n * sizeof(double), what); !r) return make_error(r.error());
   std::vector<double> c(n);
   if (H5Dread(ds->get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, c.data()) < 0) {
@@ -118,17 +119,16 @@ Result<AxisInfo> read_axis(hid_t file, const std::string& name) {
     }
     if (i > 0 && !(c[i] > c[i - 1])) {
       return make_error(what + ": coordinates are not strictly increasing (node " +
-                        std::to_string(i) + " is " + fmt(c[i]) + ", node " +
-                        std::to_string(i - 1) + " is " + fmt(c[i - 1]) + ")");
+                        std::to_string(i) + " is " + fmt(c[i]) + ", node " + std::to_string(i - 1) +
+                        " is " + fmt(c[i - 1]) + ")");
     }
   }
   // A regular grid is all the runtime can sample, so an unevenly spaced coordinate variable
   // (e.g. edited by another tool) must not be taken for min/max/count. The tolerance admits
   // the rounding of min + h*i but not a genuinely moved node.
   const double h = (c[n - 1] - c[0]) / static_cast<double>(n - 1);
-  const double tol =
-      1e-6 * h + 8 * std::numeric_limits<double>::epsilon() *
-                     std::max(std::fabs(c[0]), std::fabs(c[n - 1]));
+  const double tol = 1e-6 * h + 8 * std::numeric_limits<double>::epsilon() *
+                                    std::max(std::fabs(c[0]), std::fabs(c[n - 1]));
   for (hsize_t i = 1; i + 1 < n; ++i) {
     const double expected = c[0] + h * static_cast<double>(i);
     if (std::fabs(c[i] - expected) > tol) {
@@ -139,13 +139,12 @@ Result<AxisInfo> read_axis(hid_t file, const std::string& name) {
   AxisInfo a;
   a.name = name;
   a.axis = runtime::Axis{c[0], c[n - 1], static_cast<int>(n)};
-  if (auto r = read_cf_text(ds->get(), what, a.units, a.long_name); !r) return make_error(r.error());
+  if (auto r = read_cf_text(ds->get(), what, a.units, a.long_name); !r)
+    return make_error(r.error());
   return a;
 }
 
-std::string axes_phrase(std::size_t d) {
-  return std::to_string(d) + (d == 1 ? " axis" : " axes");
-}
+std::string axes_phrase(std::size_t d) { return std::to_string(d) + (d == 1 ? " axis" : " axes"); }
 
 // `fixed_components`: 1 for "value", D for "gradient", 0 for extra layers (any count).
 Result<Layer> read_layer(hid_t file, const std::string& name, const std::vector<AxisInfo>& axes,
@@ -172,9 +171,9 @@ Result<Layer> read_layer(hid_t file, const std::string& name, const std::vector<
   for (std::size_t k = 0; k < d; ++k) {
     const auto expected = static_cast<hsize_t>(axes[k].axis.count);
     if (dims.value()[k] != expected) {
-      return make_error(what + " has extent " + std::to_string(dims.value()[k]) + " along dimension " +
-                        std::to_string(k) + " but axis '" + axes[k].name + "' has " +
-                        std::to_string(expected) + " coordinates");
+      return make_error(what + " has extent " + std::to_string(dims.value()[k]) +
+                        " along dimension " + std::to_string(k) + " but axis '" + axes[k].name +
+                        "' has " + std::to_string(expected) + " coordinates");
     }
     count *= static_cast<std::size_t>(expected);  // fits: the axes passed the node limit
   }
@@ -190,7 +189,8 @@ Result<Layer> read_layer(hid_t file, const std::string& name, const std::vector<
     count *= static_cast<std::size_t>(c);
   }
   if (auto r = require_float(ds->get(), what); !r) return make_error(r.error());
-  if (auto r = check_storage(ds->get(), count * sizeof(float), what); !r) return make_error(r.error());
+  if (auto r = check_storage(ds->get(), count * sizeof(float), what); !r)
+    return make_error(r.error());
   l.data.resize(count);
   if (H5Dread(ds->get(), H5T_NATIVE_FLOAT, H5S_ALL, H5S_ALL, H5P_DEFAULT, l.data.data()) < 0) {
     return hdf5_error(what + ": cannot read the data (damaged file?)");
@@ -215,7 +215,8 @@ Result<Layer> read_layer(hid_t file, const std::string& name, const std::vector<
     return make_error(what + ": checksum mismatch (stored " + stored.value() + ", data gives " +
                       computed + "): the data was modified or damaged after writing");
   }
-  if (auto r = read_cf_text(ds->get(), what, l.units, l.long_name); !r) return make_error(r.error());
+  if (auto r = read_cf_text(ds->get(), what, l.units, l.long_name); !r)
+    return make_error(r.error());
   return l;
 }
 
@@ -261,8 +262,8 @@ Result<SchemaHeader> read_schema_header(hid_t file) {
   auto axes = read_string_array_attribute(file, schema::kAxesAttr);
   if (!axes) return make_error("root " + axes.error());
   if (axes->empty() || axes->size() > static_cast<std::size_t>(kMaxAxes)) {
-    return make_error("file has " + std::to_string(axes->size()) + " axes (" +
-                      schema::kAxesAttr + "); csef fields have 1 to " + std::to_string(kMaxAxes));
+    return make_error("file has " + std::to_string(axes->size()) + " axes (" + schema::kAxesAttr +
+                      "); csef fields have 1 to " + std::to_string(kMaxAxes));
   }
   auto layers = read_string_array_attribute(file, schema::kLayersAttr);
   if (!layers) return make_error("root " + layers.error());

@@ -89,7 +89,8 @@ Result<DatasetHandle> write_coordinate(hid_t file, const AxisInfo& a, hid_t dcpl
   if (H5Dwrite(ds->get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, coords.data()) < 0) {
     return hdf5_error(what + ": cannot write the coordinates");
   }
-  if (auto r = write_text(ds->get(), what, schema::kUnitsAttr, a.units); !r) return make_error(r.error());
+  if (auto r = write_text(ds->get(), what, schema::kUnitsAttr, a.units); !r)
+    return make_error(r.error());
   if (auto r = write_text(ds->get(), what, schema::kLongNameAttr, a.long_name); !r) {
     return make_error(r.error());
   }
@@ -127,12 +128,11 @@ Result<DatasetHandle> write_component_scale(hid_t file, const std::string& name,
 }
 
 // One scale per distinct component count > 1, keyed by that count.
-Result<void> write_component_scales(hid_t file, const std::vector<const Layer*>& layers,
-                                    hid_t dcpl, std::map<int, DatasetHandle>& scales) {
+Result<void> write_component_scales(hid_t file, const std::vector<const Layer*>& layers, hid_t dcpl,
+                                    std::map<int, DatasetHandle>& scales) {
   std::vector<int> sizes;
   for (const Layer* l : layers) {
-    if (l->components > 1 &&
-        std::find(sizes.begin(), sizes.end(), l->components) == sizes.end()) {
+    if (l->components > 1 && std::find(sizes.begin(), sizes.end(), l->components) == sizes.end()) {
       sizes.push_back(l->components);
     }
   }
@@ -179,7 +179,8 @@ Result<void> write_layer(hid_t file, const Layer& l, const std::vector<DatasetHa
   if (H5Dwrite(ds->get(), H5T_NATIVE_FLOAT, H5S_ALL, H5S_ALL, H5P_DEFAULT, l.data.data()) < 0) {
     return hdf5_error(what + ": cannot write the data");
   }
-  if (auto r = write_text(ds->get(), what, schema::kUnitsAttr, l.units); !r) return make_error(r.error());
+  if (auto r = write_text(ds->get(), what, schema::kUnitsAttr, l.units); !r)
+    return make_error(r.error());
   if (auto r = write_text(ds->get(), what, schema::kLongNameAttr, l.long_name); !r) {
     return make_error(r.error());
   }

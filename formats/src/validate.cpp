@@ -62,8 +62,7 @@ Result<void> check_axes(const FieldFile& field, std::set<std::string>& names) {
     }
     if (!a.axis.valid()) {
       return make_error("axis '" + a.name + "': invalid range (min = " + fmt(a.axis.min) +
-                        ", max = " + fmt(a.axis.max) + ", count = " +
-                        std::to_string(a.axis.count) +
+                        ", max = " + fmt(a.axis.max) + ", count = " + std::to_string(a.axis.count) +
                         "; need finite min < max and count >= 2)");
     }
     if (auto r = check_text("axis '" + a.name + "': units", a.units); !r) return r;
@@ -72,7 +71,8 @@ Result<void> check_axes(const FieldFile& field, std::set<std::string>& names) {
       return make_error("axis name '" + a.name + "' is reserved for component dimension scales");
     }
     if (!names.insert(a.name).second) {
-      return make_error("name '" + a.name + "' is used twice (axes and layers share one namespace)");
+      return make_error("name '" + a.name +
+                        "' is used twice (axes and layers share one namespace)");
     }
   }
   if (field.node_count() == std::numeric_limits<std::size_t>::max()) {
@@ -139,8 +139,8 @@ Result<void> check_attribute(const Attribute& a, std::set<std::string>& names) {
           return {};
         } else {
           if (v.size() > kMaxAttributeElements) {
-            return make_error(what + " has " + std::to_string(v.size()) +
-                              " elements; at most " + std::to_string(kMaxAttributeElements));
+            return make_error(what + " has " + std::to_string(v.size()) + " elements; at most " +
+                              std::to_string(kMaxAttributeElements));
           }
           for (const auto& e : v) {
             if constexpr (std::is_same_v<T, std::vector<double>>) {
@@ -163,8 +163,8 @@ bool is_valid_attribute_name(const std::string& name) noexcept { return valid_na
 namespace schema {
 
 bool is_reserved_attribute(const std::string& name) noexcept {
-  for (const char* r : {kSchemaAttr, kVersionAttr, kKindAttr, kConventionsAttr, kAxesAttr,
-                        kLayersAttr}) {
+  for (const char* r :
+       {kSchemaAttr, kVersionAttr, kKindAttr, kConventionsAttr, kAxesAttr, kLayersAttr}) {
     if (name == r) return true;
   }
   return false;

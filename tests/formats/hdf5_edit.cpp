@@ -19,7 +19,9 @@ struct Id {
   Id& operator=(const Id&) = delete;
 };
 
-Id open_rw(const std::string& file) { return {H5Fopen(file.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), H5Fclose}; }
+Id open_rw(const std::string& file) {
+  return {H5Fopen(file.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), H5Fclose};
+}
 Id open_obj(const Id& f, const std::string& object) {
   return {H5Oopen(f.id, object.c_str(), H5P_DEFAULT), H5Oclose};
 }
@@ -111,8 +113,7 @@ void create_float_dataset(const std::string& file, const std::string& name,
   Id f = open_rw(file);
   std::vector<hsize_t> hd(dims.begin(), dims.end());
   Id s(H5Screate_simple(static_cast<int>(hd.size()), hd.data(), nullptr), H5Sclose);
-  Id d(H5Dcreate2(f.id, name.c_str(), H5T_IEEE_F32LE, s.id, H5P_DEFAULT, H5P_DEFAULT,
-                  H5P_DEFAULT),
+  Id d(H5Dcreate2(f.id, name.c_str(), H5T_IEEE_F32LE, s.id, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
        H5Dclose);
   hsize_t n = 1;
   for (hsize_t x : hd) n *= x;
@@ -125,8 +126,7 @@ void create_double_dataset(const std::string& file, const std::string& name,
   Id f = open_rw(file);
   const hsize_t n = data.size();
   Id s(H5Screate_simple(1, &n, nullptr), H5Sclose);
-  Id d(H5Dcreate2(f.id, name.c_str(), H5T_IEEE_F64LE, s.id, H5P_DEFAULT, H5P_DEFAULT,
-                  H5P_DEFAULT),
+  Id d(H5Dcreate2(f.id, name.c_str(), H5T_IEEE_F64LE, s.id, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
        H5Dclose);
   REQUIRE(H5Dwrite(d.id, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()) >= 0);
 }

@@ -14,9 +14,7 @@ using csef::formats::test::TempDir;
 
 namespace {
 
-bool have_h5py() {
-  return std::system("/usr/bin/python3 -c 'import h5py' >/dev/null 2>&1") == 0;
-}
+bool have_h5py() { return std::system("/usr/bin/python3 -c 'import h5py' >/dev/null 2>&1") == 0; }
 
 // Runs a python snippet with the file path as argv[1]; returns stdout (and the exit code).
 std::string run_python(const std::string& code, const std::string& file, int& rc) {
@@ -61,6 +59,12 @@ print('schema', f.attrs['csef_schema'], int(f.attrs['csef_schema_version']))
 print('regions', [type(s).__name__ for s in f.attrs['regions']], list(f.attrs['regions']))
 print('units', f['q0'].attrs['units'], f['value'].attrs['long_name'])
 print('chunks', v.chunks is not None, v.compression, v.shuffle)
+def fnv1a64(data):
+    h = 0xcbf29ce484222325
+    for b in data:
+        h = ((h ^ b) * 0x100000001b3) & 0xffffffffffffffff
+    return 'fnv1a64:%016x' % h
+print('checksum', fnv1a64(g[...].astype('<f4').tobytes()) == g.attrs['checksum'])
 )";
   int rc = 0;
   const std::string out = run_python(code, path, rc);
@@ -74,4 +78,5 @@ print('chunks', v.chunks is not None, v.compression, v.shuffle)
   CHECK(out.find("regions ['str', 'str'] ['shoulder', 'elbow']") != std::string::npos);
   CHECK(out.find("units rad ergonomic cost") != std::string::npos);
   CHECK(out.find("chunks True gzip True") != std::string::npos);
+  CHECK(out.find("checksum True") != std::string::npos);  // the documented definition
 }

@@ -93,8 +93,7 @@ TEST_CASE("read_field: unsupported schema version", "[formats][read_errors]") {
   }
   SECTION("not an integer") {
     test::set_string_attr(path, "/", "csef_schema_version", "1");
-    require_error(read_field(path), path,
-                  "root attribute 'csef_schema_version' is not an integer");
+    require_error(read_field(path), path, "root attribute 'csef_schema_version' is not an integer");
   }
 }
 
@@ -113,8 +112,7 @@ TEST_CASE("read_field: wrong dimension count", "[formats][read_errors]") {
   SECTION("a layer whose rank does not match the axes") {
     test::delete_link(path, "value");
     test::create_float_dataset(path, "value", {5, 4, 2, 2}, 1.0f);
-    require_error(read_field(path), path,
-                  "layer 'value' has rank 4; with 2 axes it must be 2");
+    require_error(read_field(path), path, "layer 'value' has rank 4; with 2 axes it must be 2");
   }
   SECTION("an extra layer whose rank does not match the axes") {
     test::delete_link(path, "q_star");
@@ -180,8 +178,7 @@ TEST_CASE("read_field: checksum mismatch", "[formats][read_errors]") {
   SECTION("data rewritten with H5Dwrite") {
     const std::string path = good_file(dir);
     test::write_element(path, "q_star", 5, 0.125);
-    require_error(read_field(path), path,
-                  "layer 'q_star': checksum mismatch (stored fnv1a64:");
+    require_error(read_field(path), path, "layer 'q_star': checksum mismatch (stored fnv1a64:");
   }
   SECTION("a byte flipped on disk (uncompressed chunk)") {
     const std::string path = good_file(dir, 0);

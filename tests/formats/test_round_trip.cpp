@@ -8,6 +8,7 @@
 
 #include <catch2/catch.hpp>
 
+#include "csef/formats/checksum.hpp"
 #include "csef/formats/hdf5_io.hpp"
 #include "hdf5_edit.hpp"
 #include "test_support.hpp"
@@ -17,7 +18,11 @@ using csef::formats::test::TempDir;
 
 TEST_CASE("round trip is bit-exact for D = 1, 2, 3, 4 and 7", "[formats][roundtrip]") {
   const std::vector<int> counts = GENERATE(values<std::vector<int>>({
-      {50}, {17, 9}, {7, 5, 6}, {4, 3, 5, 6}, {2, 3, 2, 3, 2, 2, 3},
+      {50},
+      {17, 9},
+      {7, 5, 6},
+      {4, 3, 5, 6},
+      {2, 3, 2, 3, 2, 2, 3},
       {40, 50, 60},  // several chunks per layer, partial chunks at the edges
   }));
   CAPTURE(counts);
@@ -144,4 +149,12 @@ TEST_CASE("writing the same field twice gives identical bytes", "[formats][round
     return std::string(std::istreambuf_iterator<char>(in), {});
   };
   CHECK(slurp(dir.file("a.h5")) == slurp(dir.file("b.h5")));
+}
+
+TEST_CASE("layer checksum follows the documented FNV-1a 64 definition", "[formats][checksum]") {
+  // Reference values computed independently (Python, struct.pack('<f', ...)).
+  CHECK(layer_checksum({}) == "fnv1a64:cbf29ce484222325");
+  CHECK(layer_checksum({1.0f}) == "fnv1a64:4b72477f9c5c2f98");
+  CHECK(layer_checksum({1.0f, -0.0f, 0.5f}) == "fnv1a64:99e01cab84d730f5");
+  CHECK(layer_checksum({0.0f}) != layer_checksum({-0.0f}));  // bit patterns, not values
 }

@@ -24,7 +24,8 @@ const float kNaN = std::numeric_limits<float>::quiet_NaN();
 std::vector<Case> cases() {
   return {
       {"empty kind", [](FieldFile& f) { f.kind.clear(); }, "kind is empty"},
-      {"no axes", [](FieldFile& f) { f.axes.clear(); }, "field has 0 axes; csef fields have 1 to 7"},
+      {"no axes", [](FieldFile& f) { f.axes.clear(); },
+       "field has 0 axes; csef fields have 1 to 7"},
       {"eight axes",
        [](FieldFile& f) {
          f = test::make_field({2, 2, 2, 2, 2, 2, 2, 2}, false, 0);
@@ -45,10 +46,7 @@ std::vector<Case> cases() {
       {"axis with max <= min", [](FieldFile& f) { f.axes[0].axis.max = f.axes[0].axis.min; },
        "axis 'q0': invalid range (min = -0.10000000000000001, max = -0.10000000000000001, "
        "count = 5; need finite min < max and count >= 2)"},
-      {"axis with one node",
-       [](FieldFile& f) {
-         f.axes[0].axis.count = 1;
-       },
+      {"axis with one node", [](FieldFile& f) { f.axes[0].axis.count = 1; },
        "axis 'q0': invalid range"},
       {"axis with NaN min",
        [](FieldFile& f) { f.axes[1].axis.min = std::numeric_limits<double>::quiet_NaN(); },
@@ -87,8 +85,7 @@ std::vector<Case> cases() {
       {"extra named like a component scale",
        [](FieldFile& f) { f.extra_layers[0].name = "component_3"; },
        "layer 'component_3': the name is reserved for component dimension scales"},
-      {"duplicate extra layers",
-       [](FieldFile& f) { f.extra_layers.push_back(f.extra_layers[0]); },
+      {"duplicate extra layers", [](FieldFile& f) { f.extra_layers.push_back(f.extra_layers[0]); },
        "name 'q_star' is used twice"},
       {"extra with 0 components",
        [](FieldFile& f) {
@@ -101,19 +98,29 @@ std::vector<Case> cases() {
       {"NaN in an extra layer", [](FieldFile& f) { f.extra_layers[0].data[59] = kNaN; },
        "layer 'q_star' has a non-finite value (nan) at index 59"},
       {"attribute with an invalid name",
-       [](FieldFile& f) { f.attributes.push_back({"bad name", std::int64_t{1}}); },
+       [](FieldFile& f) {
+         f.attributes.push_back({"bad name", std::int64_t{1}});
+       },
        "attribute name 'bad name' is not valid ([A-Za-z_][A-Za-z0-9_.-]*, at most 64 characters)"},
       {"reserved attribute kind",
-       [](FieldFile& f) { f.attributes.push_back({"kind", std::string("tsef")}); },
+       [](FieldFile& f) {
+         f.attributes.push_back({"kind", std::string("tsef")});
+       },
        "attribute 'kind' is reserved by the schema (written by write_field itself)"},
       {"reserved attribute Conventions",
-       [](FieldFile& f) { f.attributes.push_back({"Conventions", std::string("CF-1.10")}); },
+       [](FieldFile& f) {
+         f.attributes.push_back({"Conventions", std::string("CF-1.10")});
+       },
        "attribute 'Conventions' is reserved by the schema"},
       {"duplicate attribute",
-       [](FieldFile& f) { f.attributes.push_back({"title", std::string("again")}); },
+       [](FieldFile& f) {
+         f.attributes.push_back({"title", std::string("again")});
+       },
        "attribute 'title' is defined twice"},
       {"NaN attribute",
-       [](FieldFile& f) { f.attributes.push_back({"w", static_cast<double>(kNaN)}); },
+       [](FieldFile& f) {
+         f.attributes.push_back({"w", static_cast<double>(kNaN)});
+       },
        "attribute 'w' is not finite (nan)"},
       {"NaN in a double array",
        [](FieldFile& f) {
@@ -121,10 +128,14 @@ std::vector<Case> cases() {
        },
        "attribute 'w' has a non-finite element"},
       {"huge array attribute",
-       [](FieldFile& f) { f.attributes.push_back({"w", std::vector<double>(5000, 1.0)}); },
+       [](FieldFile& f) {
+         f.attributes.push_back({"w", std::vector<double>(5000, 1.0)});
+       },
        "attribute 'w' has 5000 elements; at most 4096"},
       {"NUL in a string attribute",
-       [](FieldFile& f) { f.attributes.push_back({"s", std::string("a\0b", 3)}); },
+       [](FieldFile& f) {
+         f.attributes.push_back({"s", std::string("a\0b", 3)});
+       },
        "attribute 's' contains a NUL character"},
   };
 }

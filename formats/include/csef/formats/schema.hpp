@@ -8,18 +8,18 @@ namespace csef::formats::schema {
 
 // Root attributes written by write_field. They are reserved: FieldFile::attributes may not
 // use these names, and read_field consumes them (they are not returned in attributes).
-inline constexpr const char* kSchemaAttr = "csef_schema";          ///< string, kSchemaName
+inline constexpr const char* kSchemaAttr = "csef_schema";           ///< string, kSchemaName
 inline constexpr const char* kVersionAttr = "csef_schema_version";  ///< int64, kSchemaVersion
-inline constexpr const char* kKindAttr = "kind";                   ///< string, FieldFile::kind
-inline constexpr const char* kConventionsAttr = "Conventions";     ///< string, kConventions
-inline constexpr const char* kAxesAttr = "csef_axes";    ///< string[D], axis names, axis 0 first
+inline constexpr const char* kKindAttr = "kind";                    ///< string, FieldFile::kind
+inline constexpr const char* kConventionsAttr = "Conventions";      ///< string, kConventions
+inline constexpr const char* kAxesAttr = "csef_axes";      ///< string[D], axis names, axis 0 first
 inline constexpr const char* kLayersAttr = "csef_layers";  ///< string[L], layer dataset names
 inline constexpr const char* kConventions = "CF-1.8";
 
 // Attributes of the coordinate and layer datasets.
-inline constexpr const char* kUnitsAttr = "units";          ///< string (CF)
-inline constexpr const char* kLongNameAttr = "long_name";   ///< string (CF)
-inline constexpr const char* kChecksumAttr = "checksum";    ///< string, layers only
+inline constexpr const char* kUnitsAttr = "units";         ///< string (CF)
+inline constexpr const char* kLongNameAttr = "long_name";  ///< string (CF)
+inline constexpr const char* kChecksumAttr = "checksum";   ///< string, layers only
 
 // Fixed layer names.
 inline constexpr const char* kValueLayer = "value";
