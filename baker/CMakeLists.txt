@@ -6,6 +6,12 @@ add_library(csef_baker
   src/parallel_nodes.cpp
   src/bake_csef.cpp)
 add_library(csef::baker ALIAS csef_baker)
+# Exact weighted distance transforms (docs/distance_transform.md).
+target_sources(csef_baker PRIVATE
+  src/distance_transform_1d.cpp
+  src/distance_transform_passes.cpp
+  src/distance_transform.cpp
+  src/distance_transform_region.cpp)
 set_target_properties(csef_baker PROPERTIES EXPORT_NAME baker OUTPUT_NAME csef_baker)
 target_include_directories(csef_baker PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

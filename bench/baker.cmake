@@ -1,0 +1,2 @@
+# Baker benchmarks (included by bench/CMakeLists.txt).
+csef_add_bench(bench_distance_transform SOURCES bench_distance_transform.cpp LIBS csef::baker)
