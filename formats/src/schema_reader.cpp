@@ -273,6 +273,12 @@ Result<SchemaHeader> read_schema_header(hid_t file) {
       if (!is_valid_dataset_name(n)) return make_error("invalid dataset name '" + n + "' listed");
     }
   }
+  for (std::size_t i = 0; i < layers->size(); ++i) {
+    if (std::find(layers->begin(), layers->begin() + static_cast<std::ptrdiff_t>(i),
+                  (*layers)[i]) != layers->begin() + static_cast<std::ptrdiff_t>(i)) {
+      return make_error("layer '" + (*layers)[i] + "' is listed twice in " + schema::kLayersAttr);
+    }
+  }
   if (std::find(layers->begin(), layers->end(), schema::kValueLayer) == layers->end()) {
     return make_error(std::string("required layer 'value' is missing (not listed in ") +
                       schema::kLayersAttr + ")");

@@ -209,6 +209,10 @@ TEST_CASE("read_field: missing required layer", "[formats][read_errors]") {
     require_error(read_field(path), path,
                   "required layer 'value' is missing (not listed in csef_layers)");
   }
+  SECTION("listed twice") {
+    test::set_string_array_attr(path, "/", "csef_layers", {"value", "gradient", "value"});
+    require_error(read_field(path), path, "layer 'value' is listed twice in csef_layers");
+  }
   SECTION("listed but the dataset is gone") {
     test::delete_link(path, "value");
     require_error(read_field(path), path, "layer 'value' (listed in csef_layers) is missing");

@@ -1,4 +1,5 @@
 // write_field -> read_field must reproduce the FieldFile exactly, for every dimension.
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -157,4 +158,19 @@ TEST_CASE("layer checksum follows the documented FNV-1a 64 definition", "[format
   CHECK(layer_checksum({1.0f}) == "fnv1a64:4b72477f9c5c2f98");
   CHECK(layer_checksum({1.0f, -0.0f, 0.5f}) == "fnv1a64:99e01cab84d730f5");
   CHECK(layer_checksum({0.0f}) != layer_checksum({-0.0f}));  // bit patterns, not values
+}
+
+TEST_CASE("constant layers compress extremely and still load", "[formats][roundtrip]") {
+  // The reader refuses layers whose declared size is implausible for the stored bytes; a
+  // constant field is the best case for deflate and must stay well inside that bound.
+  TempDir dir;
+  FieldFile f = test::make_field({200, 100, 40}, false, 0);
+  std::fill(f.value.data.begin(), f.value.data.end(), 0.0f);
+  const std::string path = dir.file("zeros.h5");
+  REQUIRE(write_field(path, f, WriteOptions{9}).ok());
+  auto r = read_field(path);
+  INFO(r.error());
+  REQUIRE(r.ok());
+  test::require_identical(f, r.value());
+  CHECK(std::filesystem::file_size(path) < f.value.data.size() * sizeof(float) / 100);
 }
