@@ -20,7 +20,11 @@ add_library(csef_formats
   src/file_sizes.cpp
   src/runtime_grid.cpp)
 add_library(csef::formats ALIAS csef_formats)
-set_target_properties(csef_formats PROPERTIES EXPORT_NAME formats OUTPUT_NAME csef_formats)
+set_target_properties(csef_formats PROPERTIES
+  EXPORT_NAME formats
+  OUTPUT_NAME csef_formats
+  VERSION ${PROJECT_VERSION}
+  SOVERSION ${PROJECT_VERSION_MAJOR})
 target_include_directories(csef_formats
   PUBLIC
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

@@ -17,6 +17,20 @@ herr_t take_innermost(unsigned n, const H5E_error2_t* err, void* out) {
   return 0;
 }
 
+// The POSIX drivers report e.g. "file write failed: time = ..., filename = '...', file
+// descriptor = 3, errno = 27, error message = 'File too large', buf = 0x..., ...": keep the
+// operation and the system's reason, drop the pointers and offsets.
+std::string shorten_io_error(const std::string& line) {
+  static const std::string kKey = "error message = '";
+  const std::size_t key = line.find(kKey);
+  const std::size_t colon = line.find(':');
+  if (key == std::string::npos || colon == std::string::npos || colon > key) return line;
+  const std::size_t begin = key + kKey.size();
+  const std::size_t end = line.find('\'', begin);
+  if (end == std::string::npos) return line;
+  return line.substr(0, colon) + ": " + line.substr(begin, end - begin);
+}
+
 }  // namespace
 
 std::string hdf5_error_detail() {
@@ -34,7 +48,7 @@ std::string hdf5_error_detail() {
     line.push_back(space ? ' ' : c);
   }
   while (!line.empty() && line.back() == ' ') line.pop_back();
-  return line;
+  return shorten_io_error(line);
 }
 
 Error hdf5_error(const std::string& what) {

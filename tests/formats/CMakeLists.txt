@@ -18,3 +18,10 @@ else()
   target_include_directories(formats_tests SYSTEM PRIVATE ${HDF5_INCLUDE_DIRS})
   target_link_libraries(formats_tests PRIVATE ${HDF5_C_LIBRARIES})
 endif()
+
+# The public headers must compile without HDF5's include directory (Debian keeps hdf5.h in
+# /usr/include/hdf5/serial, off the default path): HDF5 must stay private to csef::formats.
+add_library(formats_public_headers_check OBJECT public_headers_check.cpp)
+target_link_libraries(formats_public_headers_check PRIVATE csef::formats)
+csef_target_warnings(formats_public_headers_check)
+add_dependencies(formats_tests formats_public_headers_check)

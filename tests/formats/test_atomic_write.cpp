@@ -87,6 +87,7 @@ TEST_CASE("a write that fails midway leaves the old file loadable and no tempora
   CHECK(WEXITSTATUS(status) == 0);
   CHECK(msg.rfind(path + ": ", 0) == 0);
   CHECK(msg.find('\n') == std::string::npos);
+  CHECK(msg.find("File too large") != std::string::npos);  // the system's reason, kept short
 
   auto r = read_field(path);
   INFO(r.error());
