@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <memory>
 #include <string>
 
 #include "csef/baker/distance_transform_1d.hpp"
@@ -186,18 +187,21 @@ Result<std::vector<float>> region_distance_field(const GridSpec& grid,
   // first pass (along k) has them as sub-cell vertices, the others are ordinary passes,
   // which is exact because those crossings have node coordinates on every other axis. The
   // minimum over k is the distance to all crossings; ties keep the lower k.
-  std::vector<double> best(nodes), work;
-  std::vector<std::uint64_t> best_id(nodes), work_id;
+  // Uninitialised on purpose: every transform writes all of its arrays, and zero-filling
+  // four arrays of the node count would cost as much as a pass.
+  const auto n = static_cast<std::size_t>(nodes);
+  std::unique_ptr<double[]> best(new double[n]), work;
+  std::unique_ptr<std::uint64_t[]> best_id(new std::uint64_t[n]), work_id;
   for (int k = 0; k < d; ++k) {
-    double* v = best.data();
-    std::uint64_t* f = best_id.data();
+    double* v = best.get();
+    std::uint64_t* f = best_id.get();
     if (k > 0) {
-      if (work.empty()) {
-        work.resize(nodes);
-        work_id.resize(nodes);
+      if (!work) {
+        work.reset(new double[n]);
+        work_id.reset(new std::uint64_t[n]);
       }
-      v = work.data();
-      f = work_id.data();
+      v = work.get();
+      f = work_id.get();
     }
     crossing_pass(grid, k, g.a[k], level.data(), v, f, threads);
     for (int j = d - 1; j >= 0; --j)

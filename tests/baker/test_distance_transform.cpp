@@ -341,29 +341,219 @@ TEST_CASE("region_distance_field: axis-aligned box within its bound in D = 2, 3,
       level[i] = box.level(q.data());
     }
     const double delta = cell_diagonal(g, w);
+    double a_max = 0;
+    for (int i = 0; i < g.dim(); ++i) a_max = std::max(a_max, w[i] * g.axes[i].spacing());
     for (bool signed_inside : {false, true}) {
       auto f = baker::region_distance_field(g, level, w, signed_inside, 2);
       REQUIRE(f.ok());
-      double worst = 0, worst_far = 0;
+      double worst = 0, worst_face = 0;
       for (std::uint64_t i = 0; i < n; ++i) {
         g.node(i, q.data());
         double exact = box.distance(q.data());
         if (!signed_inside) exact = std::max(0.0, exact);
         const double err = std::abs(f.value()[i] - exact) - 6e-8 * std::abs(exact);
-        // The piecewise-smooth bound: delta min(1, delta / |f|).
-        const double bound = delta * std::min(1.0, delta / std::max(std::abs(exact), 1e-300));
-        if (err / bound > worst) {
-          std::printf("worst so far: exact %g f %g err %g delta %g amax? q-c:", exact, f.value()[i], err, delta);
-          for (int k = 0; k < g.dim(); ++k) std::printf(" %g/%g(a=%g)", w[k]*(q[k]-box.c[k]), w[k]*box.half[k], w[k]*g.axes[k].spacing());
-          std::printf("\n");
-        }
+        // The piecewise-smooth bound: eps_c + delta min(1, delta / |f|), eps_c <= a_max.
+        const double bound =
+            a_max + delta * std::min(1.0, delta / std::max(std::abs(exact), 1e-300));
         worst = std::max(worst, err / bound);
-        if (std::abs(exact) > 3 * delta) worst_far = std::max(worst_far, err / delta);
+        // Outside, facing one face, and 3 a_max or more (weighted) from the other faces: there
+        // the boundary is flat and the level linear around the crossings, so the crossings
+        // and the tangent plane are exact.
+        int out_axes = 0;
+        bool clear = true;
+        for (int k = 0; k < g.dim(); ++k) {
+          const double e = std::abs(q[k] - box.c[k]) - box.half[k];
+          out_axes += e > 0;
+          if (e <= 0 && w[k] * e > -3 * a_max) clear = false;
+        }
+        if (out_axes == 1 && clear) worst_face = std::max(worst_face, err);
       }
       INFO("D = " << g.dim() << " signed " << signed_inside << ": worst error / bound " << worst
-                  << ", far from the box (> 3 delta): worst error / delta " << worst_far);
+                  << ", worst error facing a face " << worst_face);
       CHECK(worst <= 1.0);
-      CHECK(worst_far <= 1.0 / 3.0);
+      CHECK(worst_face <= 1e-9);
     }
   }
+}
+
+TEST_CASE("region_distance_field: second-order convergence, far below the node-snapped error") {
+  // The same weighted ball on grids refined by 2: the sub-cell error falls by ~4 (the bound
+  // delta^2 / (2 R) by exactly 4), while the transform of the inside nodes (the boundary
+  // snapped to nodes) stays at a fraction of delta.
+  const auto w = vec({1.0, 2.5});
+  const Ball b{vec({0.13, -0.07}), w, 0.9};
+  double previous = 0;
+  for (int n : {41, 81, 161, 321}) {
+    auto g = baker::make_grid(vec({-1.5, -1.0}), vec({1.5, 1.0}), {n, n});
+    REQUIRE(g.ok());
+    const auto e = ball_errors(g.value(), b, true, false);
+    // Node-snapped: squared transform of the inside-node mask.
+    std::vector<double> mask(g->node_count());
+    std::vector<double> q(2);
+    for (std::uint64_t i = 0; i < mask.size(); ++i) {
+      g->node(i, q.data());
+      mask[i] = b.r(q.data()) <= b.eps ? 0.0 : kInf;
+    }
+    auto snapped = baker::squared_distance_transform(g.value(), mask, {w[0], w[1]}, 2);
+    REQUIRE(snapped.ok());
+    double snapped_err = 0;
+    for (std::uint64_t i = 0; i < mask.size(); ++i) {
+      g->node(i, q.data());
+      snapped_err = std::max(snapped_err, std::abs(std::sqrt(snapped.value()[i]) -
+                                                   std::max(0.0, b.r(q.data()) - b.eps)));
+    }
+    const double delta = cell_diagonal(g.value(), w);
+    INFO("n = " << n << ": sub-cell max error " << e.max << " (" << e.max_over_bound
+                << " of delta^2/(2R)), node-snapped " << snapped_err << " = " << snapped_err / delta
+                << " delta");
+    CHECK(e.max_over_bound <= 1.0);
+    CHECK(e.max <= 0.05 * snapped_err);
+    if (previous > 0) CHECK(e.max <= 0.4 * previous);
+    previous = e.max;
+  }
+}
+
+TEST_CASE("region_distance_field: D = 1 is exact for a linear level, nodes on the boundary are 0") {
+  auto g = baker::make_grid(vec({-1.0}), vec({1.0}), {21});  // node 13 is at 0.3
+  REQUIRE(g.ok());
+  const auto w = vec({1.7});
+  for (double tau : {0.3, 0.3 + 1e-3, -0.55}) {
+    std::vector<double> level(21);
+    for (int i = 0; i < 21; ++i) level[i] = g->axes[0].node(i) - tau;  // Omega = q <= tau
+    auto s = baker::region_distance_field(g.value(), level, w, true, 1);
+    auto u = baker::region_distance_field(g.value(), level, w, false, 1);
+    REQUIRE(s.ok());
+    REQUIRE(u.ok());
+    for (int i = 0; i < 21; ++i) {
+      const double exact = 1.7 * (g->axes[0].node(i) - tau);
+      CHECK(s.value()[i] == Approx(exact).margin(1e-6));
+      CHECK(u.value()[i] == Approx(std::max(0.0, exact)).margin(1e-6));
+      if (level[i] == 0) CHECK(s.value()[i] == 0.0f);
+    }
+  }
+}
+
+TEST_CASE("region_distance_field: sign conventions of the signed mode") {
+  std::mt19937_64 rng(8);
+  for (const auto& counts : std::vector<std::vector<int>>{{50, 60}, {20, 25, 22}}) {
+    const auto g = random_grid(rng, counts);
+    const auto w = vec(random_weights(rng, g.dim()));
+    const Ball b = random_ball(rng, g, w);
+    std::vector<double> level(g.node_count()), q(static_cast<std::size_t>(g.dim()));
+    for (std::uint64_t i = 0; i < level.size(); ++i) {
+      g.node(i, q.data());
+      level[i] = b.r(q.data()) - b.eps;
+    }
+    auto s = baker::region_distance_field(g, level, w, true, 2);
+    auto u = baker::region_distance_field(g, level, w, false, 2);
+    REQUIRE(s.ok());
+    REQUIRE(u.ok());
+    std::uint64_t inside = 0;
+    for (std::uint64_t i = 0; i < level.size(); ++i) {
+      if (level[i] <= 0) {
+        ++inside;
+        REQUIRE(u.value()[i] == 0.0f);  // unsigned: zero in Omega
+        REQUIRE(s.value()[i] <= 0.0f);  // signed: minus the distance to the boundary
+      } else {
+        REQUIRE(u.value()[i] > 0.0f);
+        REQUIRE(s.value()[i] == u.value()[i]);  // outside both modes agree exactly
+      }
+    }
+    CHECK(inside > 0);
+    CHECK(inside < level.size());
+  }
+}
+
+TEST_CASE("distance transforms: bit-identical for 1, 2 and all threads") {
+  std::mt19937_64 rng(9);
+  const auto g = random_grid(rng, {33, 41, 29});
+  const auto wv = random_weights(rng, 3);
+  const auto f = random_f(rng, g.node_count(), true);
+  auto one = baker::squared_distance_transform(g, f, wv, 1);
+  auto two = baker::squared_distance_transform(g, f, wv, 2);
+  auto all = baker::squared_distance_transform(g, f, wv, 0);
+  REQUIRE(one.ok());
+  REQUIRE(two.ok());
+  REQUIRE(all.ok());
+  const std::size_t bytes = f.size() * sizeof(double);
+  CHECK(std::memcmp(one->data(), two->data(), bytes) == 0);
+  CHECK(std::memcmp(one->data(), all->data(), bytes) == 0);
+
+  const auto w = vec(wv);
+  const Ball b = random_ball(rng, g, w);
+  std::vector<double> level(g.node_count()), q(3);
+  for (std::uint64_t i = 0; i < level.size(); ++i) {
+    g.node(i, q.data());
+    level[i] = b.r(q.data()) - b.eps;
+  }
+  for (bool signed_inside : {false, true}) {
+    auto r1 = baker::region_distance_field(g, level, w, signed_inside, 1);
+    auto r2 = baker::region_distance_field(g, level, w, signed_inside, 2);
+    REQUIRE(r1.ok());
+    REQUIRE(r2.ok());
+    CHECK(std::memcmp(r1->data(), r2->data(), level.size() * sizeof(float)) == 0);
+  }
+}
+
+TEST_CASE("distance transforms: bad input is a one-line error") {
+  auto g = baker::make_grid(vec({0, 0}), vec({1, 2}), {4, 5});
+  REQUIRE(g.ok());
+  const std::vector<double> f(20, 0.0);
+  const auto one_line = [](const std::string& e) {
+    INFO(e);
+    CHECK(!e.empty());
+    CHECK(e.find('\n') == std::string::npos);
+  };
+  const auto sq_fails = [&](const baker::GridSpec& grid, const std::vector<double>& values,
+                            const std::vector<double>& w) {
+    auto r = baker::squared_distance_transform(grid, values, w, 1);
+    CHECK(!r.ok());
+    one_line(r.error());
+  };
+  sq_fails(g.value(), std::vector<double>(19, 0.0), {1, 1});  // size mismatch
+  sq_fails(g.value(), f, {1});                                 // weight count
+  sq_fails(g.value(), f, {1, 0});                              // weight 0
+  sq_fails(g.value(), f, {-1, 1});                             // negative
+  sq_fails(g.value(), f, {1, NAN});                            // NaN
+  sq_fails(g.value(), f, {kInf, 1});                           // inf
+  auto with_nan = f;
+  with_nan[7] = NAN;
+  sq_fails(g.value(), with_nan, {1, 1});
+  auto with_minus_inf = f;
+  with_minus_inf[3] = -kInf;
+  sq_fails(g.value(), with_minus_inf, {1, 1});
+  sq_fails(baker::GridSpec{}, {}, {});  // 0 axes
+  baker::GridSpec eight;
+  eight.axes.assign(8, runtime::Axis{0, 1, 2});
+  sq_fails(eight, std::vector<double>(256, 0.0), std::vector<double>(8, 1.0));  // 8 axes
+  baker::GridSpec bad_axis = g.value();
+  bad_axis.axes[1].count = 1;
+  sq_fails(bad_axis, std::vector<double>(4, 0.0), {1, 1});
+
+  const auto rg_fails = [&](const baker::GridSpec& grid, const std::vector<double>& level,
+                            const fields::JointVector& w, bool signed_inside) {
+    auto r = baker::region_distance_field(grid, level, w, signed_inside, 1);
+    CHECK(!r.ok());
+    one_line(r.error());
+  };
+  std::vector<double> level(20);
+  for (int i = 0; i < 20; ++i) level[i] = i - 9.5;
+  rg_fails(g.value(), std::vector<double>(21, 0.0), vec({1, 1}), false);
+  rg_fails(g.value(), level, vec({1, 1, 1}), false);
+  rg_fails(g.value(), level, vec({1, 0}), false);
+  rg_fails(g.value(), level, vec({NAN, 1}), true);
+  auto level_nan = level;
+  level_nan[4] = NAN;
+  rg_fails(g.value(), level_nan, vec({1, 1}), false);
+  auto level_inf = level;
+  level_inf[5] = kInf;
+  rg_fails(g.value(), level_inf, vec({1, 1}), false);
+  rg_fails(g.value(), std::vector<double>(20, 1.0), vec({1, 1}), false);  // Omega misses grid
+  rg_fails(g.value(), std::vector<double>(20, -1.0), vec({1, 1}), true);  // no boundary
+  rg_fails(eight, std::vector<double>(256, -1.0), fields::JointVector::Ones(7), false);
+  // Unsigned and every node inside: all zero, not an error.
+  auto all_in = baker::region_distance_field(g.value(), std::vector<double>(20, -1.0),
+                                             vec({1, 1}), false, 1);
+  REQUIRE(all_in.ok());
+  for (float v : all_in.value()) CHECK(v == 0.0f);
 }

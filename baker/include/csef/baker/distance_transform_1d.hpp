@@ -16,6 +16,7 @@ struct EnvelopeScratch {
   std::vector<double> value;     ///< its offset f_p (squared weighted units)
   std::vector<int> source;       ///< its index among the input vertices
   std::vector<double> boundary;  ///< left end of the interval where it is lowest
+  std::vector<double> reciprocal;  ///< 1 / i, so that the on-grid kernel never divides
 };
 
 /// Exact 1-D squared transform of one line, in place:
