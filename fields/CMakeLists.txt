@@ -18,3 +18,14 @@ install(TARGETS csef_fields EXPORT csefTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+# RULA assessor and its differentiable surrogate (Result<T> comes from csef::runtime's
+# header-only result.hpp).
+target_sources(csef_fields PRIVATE
+  src/rula_tables.cpp
+  src/rula_bands.cpp
+  src/rula_options.cpp
+  src/rula_angles.cpp
+  src/rula_score.cpp
+  src/rula_surrogate.cpp
+  src/rula_optimum.cpp)
+target_link_libraries(csef_fields PUBLIC csef::runtime)
