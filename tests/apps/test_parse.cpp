@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <numbers>
 
 #include "csef/cli/parse.hpp"
@@ -25,6 +26,11 @@ TEST_CASE("parse_real: decimals and multiples of pi") {
 TEST_CASE("lists, integers, booleans and byte counts") {
   CHECK(parse_real_list("1, 2,3").value() == std::vector<double>{1, 2, 3});
   CHECK(parse_real_list("1,,3").error() == "'1,,3' has an empty entry");
+  const auto coords = parse_coordinate_list("nan, -inf, pi/2");
+  REQUIRE(coords.ok());
+  CHECK(std::isnan(coords.value()[0]));
+  CHECK(coords.value()[1] == -INFINITY);
+  CHECK(parse_coordinate_list("1, x").error() == "'x' is not a number");
   CHECK(parse_integer_list("5, 7", 2, 10).value() == std::vector<int>{5, 7});
   CHECK(parse_integer("1", 2, 10).error() == "'1' is out of range [2, 10]");
   CHECK(parse_integer("2.5", 2, 10).error() == "'2.5' is not a whole number");

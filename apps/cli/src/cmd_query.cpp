@@ -52,7 +52,7 @@ int run_query(const Args& args, std::istream& in, std::ostream& out, std::ostrea
   char buf[64];
   for (int number = 1; std::getline(lines, line); ++number) {
     if (trim(line).empty() || trim(line).front() == '#') continue;
-    Result<std::vector<double>> q = parse_real_list(line);
+    Result<std::vector<double>> q = parse_coordinate_list(line);
     if (!q) return err << "csef query: " << source << " line " << number << ": " << q.error() << "\n", kExitBadInput;
     if (static_cast<int>(q->size()) != d)
       return err << "csef query: " << source << " line " << number << ": " << q->size()

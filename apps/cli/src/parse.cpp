@@ -80,6 +80,22 @@ Result<std::vector<double>> parse_real_list(std::string_view text) {
   return out;
 }
 
+Result<std::vector<double>> parse_coordinate_list(std::string_view text) {
+  std::vector<double> out;
+  for (std::string_view part : split_commas(text)) {
+    if (part.empty()) return make_error(quoted(trim(text)) + " has an empty entry");
+    double v = 0.0;
+    if (whole_double(part, v)) {  // from_chars accepts nan and inf
+      out.push_back(v);
+      continue;
+    }
+    Result<double> r = parse_real(part);
+    if (!r) return make_error(r.error());
+    out.push_back(r.value());
+  }
+  return out;
+}
+
 Result<long long> parse_integer(std::string_view text, long long lo, long long hi) {
   const std::string_view t = trim(text);
   long long v = 0;

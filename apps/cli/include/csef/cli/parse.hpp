@@ -17,6 +17,10 @@ Result<double> parse_real(std::string_view text);
 /// Comma-separated reals (each as parse_real). Empty entries are errors.
 Result<std::vector<double>> parse_real_list(std::string_view text);
 
+/// Comma-separated query coordinates: as parse_real_list, but "nan", "inf" and "-inf" are
+/// accepted (the runtime answers them with Status::InvalidInput, and users may test that).
+Result<std::vector<double>> parse_coordinate_list(std::string_view text);
+
 /// A whole number in [lo, hi].
 Result<long long> parse_integer(std::string_view text, long long lo, long long hi);
 
