@@ -13,6 +13,9 @@ Result<FileHandle> open_for_read(const std::string& path) {
   namespace fs = std::filesystem;
   std::error_code ec;
   const fs::file_status st = fs::status(path, ec);
+  if (ec && ec != std::errc::no_such_file_or_directory) {
+    return make_error(path + ": cannot access: " + ec.message());  // e.g. permission denied
+  }
   if (!fs::exists(st)) return make_error(path + ": no such file");
   if (fs::is_directory(st)) return make_error(path + ": is a directory, not a file");
 

@@ -106,8 +106,9 @@ Result<AxisInfo> read_axis(hid_t file, const std::string& name) {
     return make_error(what + " has " + std::to_string(n) + " coordinates; need 2 to " +
                       std::to_string(INT_MAX));
   }
-  if (auto r = require_float(ds->get(), what + ": coordinate dataset"); !r)
+  if (auto r = require_float(ds->get(), what + ": coordinate dataset"); !r) {
     return make_error(r.error());
+  }
   if (auto r = check_storage(ds->get(), n * sizeof(double), what); !r) return make_error(r.error());
   std::vector<double> c(n);
   if (H5Dread(ds->get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, c.data()) < 0) {
@@ -139,8 +140,9 @@ Result<AxisInfo> read_axis(hid_t file, const std::string& name) {
   AxisInfo a;
   a.name = name;
   a.axis = runtime::Axis{c[0], c[n - 1], static_cast<int>(n)};
-  if (auto r = read_cf_text(ds->get(), what, a.units, a.long_name); !r)
+  if (auto r = read_cf_text(ds->get(), what, a.units, a.long_name); !r) {
     return make_error(r.error());
+  }
   return a;
 }
 
@@ -189,8 +191,12 @@ Result<Layer> read_layer(hid_t file, const std::string& name, const std::vector<
     count *= static_cast<std::size_t>(c);
   }
   if (auto r = require_float(ds->get(), what); !r) return make_error(r.error());
-  if (auto r = check_storage(ds->get(), count * sizeof(float), what); !r)
+  if (count > std::numeric_limits<std::size_t>::max() / sizeof(float)) {
+    return make_error(what + " is too large");
+  }
+  if (auto r = check_storage(ds->get(), count * sizeof(float), what); !r) {
     return make_error(r.error());
+  }
   l.data.resize(count);
   if (H5Dread(ds->get(), H5T_NATIVE_FLOAT, H5S_ALL, H5S_ALL, H5P_DEFAULT, l.data.data()) < 0) {
     return hdf5_error(what + ": cannot read the data (damaged file?)");
@@ -215,8 +221,9 @@ Result<Layer> read_layer(hid_t file, const std::string& name, const std::vector<
     return make_error(what + ": checksum mismatch (stored " + stored.value() + ", data gives " +
                       computed + "): the data was modified or damaged after writing");
   }
-  if (auto r = read_cf_text(ds->get(), what, l.units, l.long_name); !r)
+  if (auto r = read_cf_text(ds->get(), what, l.units, l.long_name); !r) {
     return make_error(r.error());
+  }
   return l;
 }
 

@@ -89,8 +89,9 @@ Result<DatasetHandle> write_coordinate(hid_t file, const AxisInfo& a, hid_t dcpl
   if (H5Dwrite(ds->get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, coords.data()) < 0) {
     return hdf5_error(what + ": cannot write the coordinates");
   }
-  if (auto r = write_text(ds->get(), what, schema::kUnitsAttr, a.units); !r)
+  if (auto r = write_text(ds->get(), what, schema::kUnitsAttr, a.units); !r) {
     return make_error(r.error());
+  }
   if (auto r = write_text(ds->get(), what, schema::kLongNameAttr, a.long_name); !r) {
     return make_error(r.error());
   }
@@ -179,8 +180,9 @@ Result<void> write_layer(hid_t file, const Layer& l, const std::vector<DatasetHa
   if (H5Dwrite(ds->get(), H5T_NATIVE_FLOAT, H5S_ALL, H5S_ALL, H5P_DEFAULT, l.data.data()) < 0) {
     return hdf5_error(what + ": cannot write the data");
   }
-  if (auto r = write_text(ds->get(), what, schema::kUnitsAttr, l.units); !r)
+  if (auto r = write_text(ds->get(), what, schema::kUnitsAttr, l.units); !r) {
     return make_error(r.error());
+  }
   if (auto r = write_text(ds->get(), what, schema::kLongNameAttr, l.long_name); !r) {
     return make_error(r.error());
   }
