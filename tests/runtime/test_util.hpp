@@ -126,7 +126,10 @@ struct MultilinearFn {
 
   static MultilinearFn random(std::mt19937_64& rng, const std::array<Axis, D>& axes) {
     MultilinearFn f{axes, {}};
-    for (double& c : f.coeff) c = std::uniform_int_distribution<int>(-8, 8)(rng);
+    for (double& c : f.coeff) {
+      c = std::uniform_int_distribution<int>(1, 8)(rng);  // nonzero, so every term matters
+      if (rng() % 2) c = -c;
+    }
     return f;
   }
 

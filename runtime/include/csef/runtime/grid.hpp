@@ -14,6 +14,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include <Eigen/Core>
@@ -78,11 +79,26 @@ class Grid {
   double max_value() const noexcept { return max_value_; }
 
  private:
-  // The shared query path: empty/NaN/out-of-bounds rules around one in-box kernel.
+  static constexpr std::array<double, D> filled(double v) noexcept {
+    std::array<double, D> a{};
+    a.fill(v);
+    return a;
+  }
+
+  // The query path: one bounds test per axis, then the in-box kernel (hot), or the cold
+  // path for everything unusual: out of bounds, NaN/inf, empty grid.
   template <bool kHermite>
   Sample<D> evaluate(const Point& q) const noexcept;
+  template <bool kHermite>
+  Sample<D> interior(const Point& q) const noexcept;
+  template <bool kHermite>
+  Sample<D> evaluate_outside(const Point& q) const noexcept;
 
   std::array<Axis, D> axes_{};
+  // Box bounds for the fast-path test. An empty grid's box is inverted (+inf, -inf), so
+  // every query of it fails the test and reaches the cold path, which answers NotLoaded.
+  std::array<double, D> lo_ = filled(std::numeric_limits<double>::infinity());
+  std::array<double, D> hi_ = filled(-std::numeric_limits<double>::infinity());
   std::array<std::size_t, D> strides_{};
   std::array<double, D> inv_spacing_{};
   std::array<double, D> spacing_{};

@@ -40,6 +40,10 @@ Result<Grid<D>> Grid<D>::create(const std::array<Axis, D>& axes, std::vector<flo
   }
   Grid grid;
   grid.axes_ = axes;
+  for (int k = 0; k < D; ++k) {
+    grid.lo_[k] = axes[k].min;
+    grid.hi_[k] = axes[k].max;
+  }
   std::size_t stride = 1;
   for (int k = D - 1; k >= 0; --k) {  // row-major: axis D-1 is contiguous
     grid.strides_[k] = stride;
@@ -55,36 +59,41 @@ Result<Grid<D>> Grid<D>::create(const std::array<Axis, D>& axes, std::vector<flo
   return grid;
 }
 
+// The query path is `inline` so that, despite the extern instantiations below, callers'
+// compilers can inline it into their control loops (no call, and independent queries
+// overlap in the CPU); everything else stays in the library.
 template <int D>
 template <bool kHermite>
-Sample<D> Grid<D>::evaluate(const Point& q) const noexcept {
-  Sample<D> s;
-  if (values_.empty()) return s;  // value 0, gradient 0, NotLoaded
-
-  bool finite = true;
-  for (int k = 0; k < D; ++k) finite &= std::isfinite(q[k]);
-  if (!finite) {
-    s.value = max_value_;
-    s.status = Status::InvalidInput;
-    return s;
+inline Sample<D> Grid<D>::evaluate(const Point& q) const noexcept {
+  // One test per axis covers out of bounds and NaN (which fails both comparisons), and an
+  // empty grid (inverted box). Combined without branches; one well-predicted branch.
+  int outside = 0;
+  for (int k = 0; k < D; ++k) {
+    outside |= static_cast<int>(!(q[k] >= lo_[k])) | static_cast<int>(!(q[k] <= hi_[k]));
   }
+  if (outside != 0) [[unlikely]] {
+    return evaluate_outside<kHermite>(q);
+  }
+  return interior<kHermite>(q);
+}
 
-  // Clamp into the box and locate the cell. Branch-free: max/min instructions, a
-  // truncating conversion (x >= 0, so it is floor) and an integer min for the last node.
-  Point qc;
-  bool inside = true;
+// q is inside the box (min <= q <= max on every axis).
+template <int D>
+template <bool kHermite>
+[[gnu::always_inline]] inline Sample<D> Grid<D>::interior(const Point& q) const noexcept {
+  // Cell index floor((q - min) / h) clamped to [0, count - 2], local t in [0, 1]. q >= min,
+  // so x >= 0 and truncation is floor; the min() on x only absorbs the last ulp at q = max.
   std::size_t node = 0;
   std::array<double, D> t;
   for (int k = 0; k < D; ++k) {
-    const double c = std::min(std::max(q[k], axes_[k].min), axes_[k].max);
-    inside &= (c == q[k]);
-    qc[k] = c;
-    const double x = std::min((c - axes_[k].min) * inv_spacing_[k], x_max_[k]);
+    const double x = std::min((q[k] - lo_[k]) * inv_spacing_[k], x_max_[k]);
     const int i = std::min(static_cast<int>(x), last_cell_[k]);
     t[k] = x - static_cast<double>(i);
     node += static_cast<std::size_t>(i) * strides_[k];
   }
 
+  Sample<D> s;
+  s.status = Status::Ok;
   if constexpr (kHermite) {
     std::array<detail::HermiteBasis, D> basis;
     for (int k = 0; k < D; ++k) basis[k] = detail::hermite_basis(t[k], spacing_[k]);
@@ -93,37 +102,50 @@ Sample<D> Grid<D>::evaluate(const Point& q) const noexcept {
     s.value = r.a;
     for (int k = 0; k < D; ++k) s.gradient[k] = r.da[k] * inv_spacing_[k];
   } else {
-    const detail::LinearPartial<D, 0> r =
-        detail::reduce_linear<D, 0>(values_.data() + node, strides_.data(), t.data());
-    s.value = r.value;
-    for (int k = 0; k < D; ++k) s.gradient[k] = r.dt[k] * inv_spacing_[k];
-  }
-
-  if (inside) {
-    s.status = Status::Ok;
-  } else {
-    // First-order extension from the nearest box point: continuous in value at the box
-    // surface, and the gradient keeps pointing the way the field rises inside.
-    double v = s.value;
-    for (int k = 0; k < D; ++k) v += s.gradient[k] * (q[k] - qc[k]);
-    s.value = detail::saturate(v);
-    s.status = Status::OutOfBounds;
+    std::array<double, D> dt;
+    s.value = detail::reduce_linear<D>(values_.data() + node, strides_.data(), t.data(), dt.data());
+    for (int k = 0; k < D; ++k) s.gradient[k] = dt[k] * inv_spacing_[k];
   }
   return s;
 }
 
+// Out of line and marked cold: keeps the fast path small, and these cases are rare.
 template <int D>
-Sample<D> Grid<D>::sample(const Point& q) const noexcept {
+template <bool kHermite>
+[[gnu::noinline, gnu::cold]] Sample<D> Grid<D>::evaluate_outside(const Point& q) const noexcept {
+  Sample<D> s;
+  if (values_.empty()) return s;  // value 0, gradient 0, NotLoaded
+  for (int k = 0; k < D; ++k) {
+    if (!std::isfinite(q[k])) {
+      s.value = max_value_;
+      s.status = Status::InvalidInput;
+      return s;
+    }
+  }
+  Point qc;
+  for (int k = 0; k < D; ++k) qc[k] = std::min(std::max(q[k], lo_[k]), hi_[k]);
+  s = interior<kHermite>(qc);
+  // First-order extension from the nearest box point: continuous in value at the box
+  // surface, and the gradient keeps pointing the way the field rises inside.
+  double v = s.value;
+  for (int k = 0; k < D; ++k) v += s.gradient[k] * (q[k] - qc[k]);
+  s.value = detail::saturate(v);
+  s.status = Status::OutOfBounds;
+  return s;
+}
+
+template <int D>
+inline Sample<D> Grid<D>::sample(const Point& q) const noexcept {
   return mode_ == Interpolation::CubicHermite ? evaluate<true>(q) : evaluate<false>(q);
 }
 
 template <int D>
-Sample<D> Grid<D>::sample_multilinear(const Point& q) const noexcept {
+inline Sample<D> Grid<D>::sample_multilinear(const Point& q) const noexcept {
   return evaluate<false>(q);
 }
 
 template <int D>
-Sample<D> Grid<D>::sample_hermite(const Point& q) const noexcept {
+inline Sample<D> Grid<D>::sample_hermite(const Point& q) const noexcept {
   return gradients_.empty() ? evaluate<false>(q) : evaluate<true>(q);
 }
 

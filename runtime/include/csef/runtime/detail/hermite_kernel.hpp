@@ -62,9 +62,9 @@ struct HermitePartial {
 /// Reduces the sub-cube whose first node is `node` over axes K..D-1. `values` has one
 /// float per node, `grads` D floats per node.
 template <int D, int K>
-[[gnu::always_inline]] inline HermitePartial<D, K> reduce_hermite(
-    const float* values, const float* grads, std::size_t node, const std::size_t* stride,
-    const HermiteBasis* basis) noexcept {
+inline HermitePartial<D, K> reduce_hermite(const float* values, const float* grads,
+                                           std::size_t node, const std::size_t* stride,
+                                           const HermiteBasis* basis) noexcept {
   if constexpr (K == D) {
     HermitePartial<D, K> r;
     r.a = static_cast<double>(values[node]);
