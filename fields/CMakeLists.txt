@@ -5,6 +5,11 @@ add_library(csef_fields
   src/upper_limb.cpp
   src/region.cpp
   src/csef.cpp
+  src/ik_planar2.cpp
+  src/ik_swivel.cpp
+  src/tsef_gradient.cpp
+  src/tsef.cpp
+  src/tsef_presets.cpp
   src/presets.cpp)
 add_library(csef::fields ALIAS csef_fields)
 set_target_properties(csef_fields PROPERTIES EXPORT_NAME fields OUTPUT_NAME csef_fields)
