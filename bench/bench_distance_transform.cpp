@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <random>
 #include <vector>
 
@@ -23,17 +24,30 @@ double median(std::vector<double> v) {
   return v[v.size() / 2];
 }
 
-// Median wall time of fn() over `runs` calls; prepare() runs before each, untimed.
+double cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+struct Timing {
+  double wall = NAN;  ///< median wall time (s)
+  double cpu = NAN;   ///< median process CPU time (s), all threads: tells a loaded machine
+};                    ///< (wall >> cpu / threads) from a slow kernel
+
+// Medians over `runs` calls of fn(); prepare() runs before each, untimed.
 template <class Prepare, class Fn>
-double time_median(int runs, Prepare&& prepare, Fn&& fn) {
-  std::vector<double> s;
+Timing time_median(int runs, Prepare&& prepare, Fn&& fn) {
+  std::vector<double> wall, cpu;
   for (int r = 0; r < runs; ++r) {
     prepare();
+    const double c0 = cpu_seconds();
     const auto t0 = std::chrono::steady_clock::now();
-    if (!fn()) return NAN;
-    s.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    if (!fn()) return {};
+    wall.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    cpu.push_back(cpu_seconds() - c0);
   }
-  return median(s);
+  return {median(wall), median(cpu)};
 }
 
 }  // namespace
@@ -65,17 +79,21 @@ int main(int argc, char** argv) {
   for (auto& v : mask)
     if (u(rng) < 1e-3) v = 0.0;
 
-  double t[3] = {0, 0, 0};
+  Timing t[3];
   for (int threads : {1, 2}) {
     std::vector<double> f;
-    t[threads] = time_median(runs, [&] { f = mask; }, [&] {
-      auto r = baker::squared_distance_transform(grid.value(), std::move(f), weights, threads);
-      if (!r) std::printf("squared_distance_transform: %s\n", r.error().c_str());
-      return r.ok();
-    });
+    t[threads] = time_median(
+        runs, [&] { f = mask; },
+        [&] {
+          auto r = baker::squared_distance_transform(grid.value(), std::move(f), weights, threads);
+          if (!r) std::printf("squared_distance_transform: %s\n", r.error().c_str());
+          return r.ok();
+        });
   }
-  std::printf("squared_distance_transform: 1 thread %.3f s, 2 threads %.3f s, speedup %.2f\n",
-              t[1], t[2], t[1] / t[2]);
+  std::printf(
+      "squared_distance_transform: 1 thread %.3f s (cpu %.3f s), 2 threads %.3f s "
+      "(cpu %.3f s), speedup %.2f\n",
+      t[1].wall, t[1].cpu, t[2].wall, t[2].cpu, t[1].wall / t[2].wall);
 
   // The region: a weighted ball, level = ||W (q - c)|| - 0.8 at every node.
   std::vector<double> level(nodes);
@@ -89,14 +107,16 @@ int main(int argc, char** argv) {
   const int region_runs = std::max(1, runs / 2);
   for (int threads : {1, 2}) {
     for (bool signed_inside : {false, true}) {
-      const double s = time_median(region_runs, [] {}, [&] {
-        auto r = baker::region_distance_field(grid.value(), level, w, signed_inside, threads);
-        if (!r) std::printf("region_distance_field: %s\n", r.error().c_str());
-        return r.ok();
-      });
-      std::printf("region_distance_field (%s): %d thread%s %.3f s (median of %d)\n",
-                  signed_inside ? "signed" : "unsigned", threads, threads == 1 ? "" : "s", s,
-                  region_runs);
+      const Timing s = time_median(
+          region_runs, [] {},
+          [&] {
+            auto r = baker::region_distance_field(grid.value(), level, w, signed_inside, threads);
+            if (!r) std::printf("region_distance_field: %s\n", r.error().c_str());
+            return r.ok();
+          });
+      std::printf("region_distance_field (%s): %d thread%s %.3f s (cpu %.3f s, median of %d)\n",
+                  signed_inside ? "signed" : "unsigned", threads, threads == 1 ? "" : "s", s.wall,
+                  s.cpu, region_runs);
     }
   }
   return 0;

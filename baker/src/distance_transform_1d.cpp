@@ -147,8 +147,8 @@ void envelope_1d(double* f, int n, double a, int* argmin, EnvelopeScratch& s) no
   }
 }
 
-void envelope_1d_points(const double* pos, const double* val, int m, int n, double a,
-                        double* out, int* argmin, EnvelopeScratch& scratch) noexcept {
+void envelope_1d_points(const double* pos, const double* val, int m, int n, double a, double* out,
+                        int* argmin, EnvelopeScratch& scratch) noexcept {
   lower_envelope([pos](int q) { return pos[q]; }, [val](int q) { return val[q]; }, m, n, a, out,
                  argmin, scratch);
 }

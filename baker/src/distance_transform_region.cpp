@@ -66,8 +66,7 @@ void crossing_pass(const GridSpec& grid, int k, double a, const double* level, d
       }
       double* out = s.out.data() + static_cast<std::ptrdiff_t>(j) * b.n;
       std::uint64_t* f = s.features.data() + static_cast<std::ptrdiff_t>(j) * b.n;
-      envelope_1d_points(s.pos.data(), s.zero.data(), m, b.n, a, out, s.argmin.data(),
-                         s.envelope);
+      envelope_1d_points(s.pos.data(), s.zero.data(), m, b.n, a, out, s.argmin.data(), s.envelope);
       for (int i = 0; i < b.n; ++i) f[i] = s.argmin[i] < 0 ? kNoFeature : s.id[s.argmin[i]];
     }
     detail::scatter(s.out.data(), b, values);
@@ -164,8 +163,7 @@ Result<std::vector<float>> region_distance_field(const GridSpec& grid,
   std::uint64_t inside_nodes = 0;
   for (std::uint64_t i = 0; i < nodes; ++i) {
     if (!std::isfinite(level[i]))
-      return make_error("region distance: level of node " + std::to_string(i) +
-                        " is not finite");
+      return make_error("region distance: level of node " + std::to_string(i) + " is not finite");
     inside_nodes += inside(level[i]);
   }
   if (inside_nodes == 0)
@@ -177,7 +175,8 @@ Result<std::vector<float>> region_distance_field(const GridSpec& grid,
   Geometry g;
   g.d = d;
   for (int i = d - 1; i >= 0; --i) {
-    g.stride[i] = i == d - 1 ? 1 : g.stride[i + 1] * static_cast<std::uint64_t>(grid.axes[i + 1].count);
+    g.stride[i] =
+        i == d - 1 ? 1 : g.stride[i + 1] * static_cast<std::uint64_t>(grid.axes[i + 1].count);
     g.count[i] = grid.axes[i].count;
     g.a[i] = weights[i] * grid.axes[i].spacing();
     g.rho2 += g.a[i] * g.a[i];

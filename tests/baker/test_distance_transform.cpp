@@ -66,7 +66,8 @@ std::vector<double> brute_force(const baker::GridSpec& g, const std::vector<doub
   std::vector<std::vector<int>> idx;
   for (std::uint64_t i = 0; i < n; ++i) idx.push_back(indices(g, i));
   std::vector<double> a;
-  for (int i = 0; i < g.dim(); ++i) a.push_back(w[static_cast<std::size_t>(i)] * g.axes[i].spacing());
+  for (int i = 0; i < g.dim(); ++i)
+    a.push_back(w[static_cast<std::size_t>(i)] * g.axes[i].spacing());
   std::vector<double> out(n, kInf);
   for (std::uint64_t x = 0; x < n; ++x)
     for (std::uint64_t p = 0; p < n; ++p) {
@@ -172,8 +173,8 @@ TEST_CASE("envelope_1d_points: sub-cell vertices, duplicates, none") {
 
 TEST_CASE("squared_distance_transform: exact against brute force in D = 2, 3, 4") {
   std::mt19937_64 rng(3);
-  const std::vector<std::vector<int>> shapes = {{17, 23}, {9, 2, 13}, {6, 7, 5, 4}, {2, 31},
-                                                {11, 8, 6}, {5, 3, 6, 7}};
+  const std::vector<std::vector<int>> shapes = {{17, 23}, {9, 2, 13}, {6, 7, 5, 4},
+                                                {2, 31},  {11, 8, 6}, {5, 3, 6, 7}};
   for (const auto& counts : shapes)
     for (int trial = 0; trial < 4; ++trial) {
       const auto g = random_grid(rng, counts);
@@ -267,7 +268,7 @@ Ball random_ball(std::mt19937_64& rng, const baker::GridSpec& g, const fields::J
 }
 
 struct ErrorStats {
-  double max = 0;            // max |f - exact| over the checked nodes
+  double max = 0;             // max |f - exact| over the checked nodes
   double max_over_bound = 0;  // max |f - exact| / bound
 };
 
@@ -314,8 +315,8 @@ TEST_CASE("region_distance_field: weighted ball within delta^2 / (2 R) in D = 2,
     for (bool signed_inside : {false, true})
       for (bool squared_level : {false, true}) {
         const auto e = ball_errors(g, b, signed_inside, squared_level);
-        INFO("signed " << signed_inside << ", squared level " << squared_level
-                       << ": max error " << e.max << " = " << e.max_over_bound << " bound");
+        INFO("signed " << signed_inside << ", squared level " << squared_level << ": max error "
+                       << e.max << " = " << e.max_over_bound << " bound");
         CHECK(e.max_over_bound <= 1.0);
       }
   }
@@ -511,11 +512,11 @@ TEST_CASE("distance transforms: bad input is a one-line error") {
     one_line(r.error());
   };
   sq_fails(g.value(), std::vector<double>(19, 0.0), {1, 1});  // size mismatch
-  sq_fails(g.value(), f, {1});                                 // weight count
-  sq_fails(g.value(), f, {1, 0});                              // weight 0
-  sq_fails(g.value(), f, {-1, 1});                             // negative
-  sq_fails(g.value(), f, {1, NAN});                            // NaN
-  sq_fails(g.value(), f, {kInf, 1});                           // inf
+  sq_fails(g.value(), f, {1});                                // weight count
+  sq_fails(g.value(), f, {1, 0});                             // weight 0
+  sq_fails(g.value(), f, {-1, 1});                            // negative
+  sq_fails(g.value(), f, {1, NAN});                           // NaN
+  sq_fails(g.value(), f, {kInf, 1});                          // inf
   auto with_nan = f;
   with_nan[7] = NAN;
   sq_fails(g.value(), with_nan, {1, 1});
@@ -552,8 +553,8 @@ TEST_CASE("distance transforms: bad input is a one-line error") {
   rg_fails(g.value(), std::vector<double>(20, -1.0), vec({1, 1}), true);  // no boundary
   rg_fails(eight, std::vector<double>(256, -1.0), fields::JointVector::Ones(7), false);
   // Unsigned and every node inside: all zero, not an error.
-  auto all_in = baker::region_distance_field(g.value(), std::vector<double>(20, -1.0),
-                                             vec({1, 1}), false, 1);
+  auto all_in =
+      baker::region_distance_field(g.value(), std::vector<double>(20, -1.0), vec({1, 1}), false, 1);
   REQUIRE(all_in.ok());
   for (float v : all_in.value()) CHECK(v == 0.0f);
 }

@@ -12,10 +12,10 @@ namespace csef::baker {
 /// Reusable working memory of the envelope kernels. One per thread: the kernels resize it
 /// on first use and never allocate again for lines no longer than before.
 struct EnvelopeScratch {
-  std::vector<double> vertex;    ///< position of each envelope parabola (sample units)
-  std::vector<double> value;     ///< its offset f_p (squared weighted units)
-  std::vector<int> source;       ///< its index among the input vertices
-  std::vector<double> boundary;  ///< left end of the interval where it is lowest
+  std::vector<double> vertex;      ///< position of each envelope parabola (sample units)
+  std::vector<double> value;       ///< its offset f_p (squared weighted units)
+  std::vector<int> source;         ///< its index among the input vertices
+  std::vector<double> boundary;    ///< left end of the interval where it is lowest
   std::vector<double> reciprocal;  ///< 1 / i, so that the on-grid kernel never divides
 };
 
@@ -32,7 +32,7 @@ void envelope_1d(double* f, int n, double a, int* argmin, EnvelopeScratch& scrat
 /// and finite offsets val[0..m): out[x] = min_p (a (x - pos[p]))^2 + val[p] for x = 0..n-1.
 /// This is what makes sub-cell boundaries exact: a vertex may sit between two nodes.
 /// m = 0 gives all +inf (argmin -1). argmin[x] is an index into pos/val.
-void envelope_1d_points(const double* pos, const double* val, int m, int n, double a,
-                        double* out, int* argmin, EnvelopeScratch& scratch) noexcept;
+void envelope_1d_points(const double* pos, const double* val, int m, int n, double a, double* out,
+                        int* argmin, EnvelopeScratch& scratch) noexcept;
 
 }  // namespace csef::baker

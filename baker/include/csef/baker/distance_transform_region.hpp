@@ -25,11 +25,12 @@ namespace csef::baker {
 /// Method: the exact distance to the set of boundary crossings on the grid edges (one
 /// separable Felzenszwalb-Huttenlocher transform per axis, the first pass with the crossings
 /// as sub-cell parabola vertices, tracking the nearest crossing), then a first-order
-/// correction by the tangent plane of the boundary at that crossing. Error bound: for a
-/// boundary with curvature radius >= R (weighted units) resolved by the grid and a level
-/// that behaves like a distance near it, |error| <= delta^2 / (2 R) at every node, with
-/// delta = sqrt(sum (w_i h_i)^2) the weighted cell diagonal; near edges and corners of a
-/// piecewise-smooth boundary, <= delta min(1, delta / f). See the docs for the argument.
+/// correction by the tangent plane of the boundary at that crossing.
+/// Error bound, delta = sqrt(sum (w_i h_i)^2) the weighted cell diagonal, f* the true
+/// distance: for a boundary of curvature radius >= R > delta (weighted units) and a level
+/// that behaves like a distance near it, |f - f*| <= delta^2 / (2 R) at every node; for a
+/// piecewise-smooth boundary (edges, corners), |f - f*| <= eps_c + delta min(1, delta / |f*|)
+/// with eps_c <= max_i w_i h_i. The argument is in docs/distance_transform.md.
 /// Deterministic: bit-identical for any `threads` (<= 0: all cores).
 ///
 /// Errors (one line): bad grid, level.size() not the node count, weights.size() not the
