@@ -3,6 +3,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <string>
+#include <variant>
+#include <vector>
 
 #include <catch2/catch.hpp>
 
@@ -79,4 +81,70 @@ print('checksum', fnv1a64(g[...].astype('<f4').tobytes()) == g.attrs['checksum']
   CHECK(out.find("units rad ergonomic cost") != std::string::npos);
   CHECK(out.find("chunks True gzip True") != std::string::npos);
   CHECK(out.find("checksum True") != std::string::npos);  // the documented definition
+}
+
+TEST_CASE("read_field reads a file written by h5py from the documented schema",
+          "[formats][interop]") {
+  if (!have_h5py()) {
+    WARN("/usr/bin/python3 has no h5py; skipping the interoperability check");
+    return;
+  }
+  // An independent writer (no creation-order tracking, h5py's own string types) following
+  // docs/formats.md: proves the schema is implementable from the documentation alone.
+  const std::string code = R"(import sys, h5py, numpy as np
+def fnv1a64(data):
+    h = 0xcbf29ce484222325
+    for b in data:
+        h = ((h ^ b) * 0x100000001b3) & 0xffffffffffffffff
+    return 'fnv1a64:%016x' % h
+s = h5py.string_dtype()
+with h5py.File(sys.argv[1], 'w') as f:
+    f.attrs['csef_schema'] = 'csef-field'
+    f.attrs['csef_schema_version'] = np.int64(1)
+    f.attrs['kind'] = 'tsef'
+    f.attrs['Conventions'] = 'CF-1.8'
+    f.attrs.create('csef_axes', ['x', 'y'], dtype=s)
+    f.attrs.create('csef_layers', ['value'], dtype=s)
+    f.attrs['note'] = 'written by h5py'
+    f.attrs['weights'] = np.array([1, 2, 3], dtype='i4')
+    axes = []
+    for name, lo, hi, n in (('x', 0.0, 1.0, 5), ('y', -1.0, 1.0, 3)):
+        a = f.create_dataset(name, data=np.linspace(lo, hi, n))
+        a.attrs['units'] = 'm'
+        a.attrs['long_name'] = name + ' position'
+        a.make_scale(name)
+        axes.append(a)
+    v = np.arange(15, dtype='<f4').reshape(5, 3) / 4
+    d = f.create_dataset('value', data=v, chunks=(5, 3), compression='gzip', shuffle=True)
+    d.attrs['units'] = '1'
+    d.attrs['long_name'] = 'cost'
+    d.attrs['checksum'] = fnv1a64(v.tobytes())
+    for i, a in enumerate(axes):
+        d.dims[i].attach_scale(a)
+print('ok')
+)";
+  TempDir dir;
+  const std::string path = dir.file("from_h5py.h5");
+  int rc = 0;
+  const std::string out = run_python(code, path, rc);
+  INFO(out);
+  REQUIRE(rc == 0);
+  auto r = read_field(path);
+  INFO(r.error());
+  REQUIRE(r.ok());
+  CHECK(r->kind == "tsef");
+  REQUIRE(r->axes.size() == 2);
+  CHECK(r->axes[0].name == "x");
+  CHECK(r->axes[0].axis.count == 5);
+  CHECK(r->axes[1].axis.min == -1.0);
+  CHECK(r->axes[1].axis.max == 1.0);
+  CHECK(r->axes[1].units == "m");
+  REQUIRE(r->value.data.size() == 15);
+  CHECK(r->value.data[14] == 3.5f);
+  const Attribute* note = r->find_attribute("note");
+  REQUIRE(note != nullptr);
+  CHECK(std::get<std::string>(note->value) == "written by h5py");
+  const Attribute* w = r->find_attribute("weights");  // int array -> double array
+  REQUIRE(w != nullptr);
+  CHECK(std::get<std::vector<double>>(w->value) == std::vector<double>{1, 2, 3});
 }
