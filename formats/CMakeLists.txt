@@ -15,6 +15,9 @@ add_library(csef_formats
   src/open_file.cpp
   # the csef HDF5 schema
   src/schema_writer.cpp
+  src/read_helpers.cpp
+  src/axis_reader.cpp
+  src/layer_reader.cpp
   src/schema_reader.cpp
   src/write_field.cpp
   src/file_sizes.cpp
