@@ -48,6 +48,21 @@ else()
 endif()
 csef_target_warnings(csef_formats)
 
+# OctoMap trees of the task-space field (docs/octomap.md): the csef::ErgoOcTree and a stock
+# ColorOcTree. OctoMap is PRIVATE, like HDF5: no public header includes it and the exported
+# link interface does not name it. Its imported targets' include directories are SYSTEM, so
+# its headers do not trip our warnings.
+target_sources(csef_formats PRIVATE
+  src/octomap_voxels.cpp
+  src/octomap_colormap.cpp
+  src/octomap_ergo_tree.cpp
+  src/octomap_ot_file.cpp
+  src/octomap_write_ergo.cpp
+  src/octomap_write_color.cpp
+  src/octomap_read.cpp
+  src/octomap_stats.cpp)
+target_link_libraries(csef_formats PRIVATE octomap octomath)
+
 install(TARGETS csef_formats EXPORT csefTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

@@ -1,0 +1,87 @@
+// The OctoMap .ot file: a text header ("# Octomap OcTree file", then "id", "size", "res"
+// and "data" lines) followed by the node stream (each node's payload, then one byte whose
+// bits say which of the 8 children follow, depth first). Written and checked here so that
+// OctoMap never sees a file it would misread: its own reader does not bound the recursion
+// and reads uninitialised child masks from a truncated stream.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <streambuf>
+#include <string>
+#include <vector>
+
+#include "csef/runtime/result.hpp"
+
+namespace octomap {
+class AbstractOcTree;
+}
+
+namespace csef::formats::detail {
+
+/// First line of every .ot file (octomap::AbstractOcTree::fileHeader).
+inline constexpr const char* kOtFirstLine = "# Octomap OcTree file";
+/// First line of OctoMap's occupancy-only binary format (.bt).
+inline constexpr const char* kBtFirstLine = "# Octomap OcTree binary file";
+/// OctoMap's tree depth: keys of 16 bits, leaves at depth 16.
+inline constexpr int kOctreeDepth = 16;
+
+/// Serialises `tree` as an .ot file exactly as AbstractOcTree::write does, except that the
+/// resolution is written with 17 significant digits (OctoMap uses the stream default of 6,
+/// which would move the voxel centres of e.g. r = 0.0123456789 m on reading) and that
+/// `comments` (without the leading "# ") are added to the header. Then writes it to `path`
+/// atomically (temporary, fsync, rename). Returns the file size (bytes). Errors
+/// "<path>: <what>".
+Result<std::uint64_t> write_ot_file(const std::string& path, const octomap::AbstractOcTree& tree,
+                                    const std::vector<std::string>& comments);
+
+struct OtHeader {
+  std::string id;                     ///< tree type
+  std::uint64_t size = 0;             ///< node count declared by the header
+  double resolution = 0.0;            ///< r (m)
+  std::vector<std::string> comments;  ///< header comment lines after the first, "# " stripped
+};
+
+/// A whole .ot file in memory with its parsed header.
+struct OtFile {
+  std::string path;
+  std::string bytes;
+  OtHeader header;
+  std::size_t data_offset = 0;  ///< where the node stream starts in `bytes`
+};
+
+/// Reads `path` and parses the header. Errors "<path>: <what>": no such file, is a
+/// directory, cannot open/read, not an .ot file (or a .bt file), header without id/res/data,
+/// invalid resolution or size.
+Result<OtFile> load_ot_file(const std::string& path);
+
+/// Payload bytes per node of the tree types whose node stream can be checked: OcTree 4,
+/// ColorOcTree 7, csef::ErgoOcTree 8; 0 for any other type.
+std::size_t ot_node_size(const std::string& tree_type);
+
+/// What the node stream holds.
+struct OtScan {
+  std::uint64_t nodes = 0;
+  std::uint64_t leaves = 0;
+  std::uint64_t voxels = 0;       ///< finest-level voxels covered by the leaves
+  bool has_ergo_range = false;    ///< ErgoOcTree only: range of the leaves' F_e
+  float ergo_min = 0.0f;
+  float ergo_max = 0.0f;
+};
+
+/// Walks the node stream without building a tree. Errors "<path>: <what>": unknown tree
+/// type, truncated stream, nodes below depth 16, trailing bytes, node count differing from
+/// the header, non-finite payload floats.
+Result<OtScan> scan_ot_nodes(const OtFile& file);
+
+/// A read-only std::streambuf over bytes that stay alive and unchanged while it is used
+/// (std::ispanstream is C++23): lets OctoMap read the checked bytes without a copy.
+class ByteViewBuf : public std::streambuf {
+ public:
+  ByteViewBuf(const char* data, std::size_t size) {
+    char* p = const_cast<char*>(data);  // get area only: never written through
+    setg(p, p, p + size);
+  }
+};
+
+}  // namespace csef::formats::detail
