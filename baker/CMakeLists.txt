@@ -4,7 +4,10 @@ add_library(csef_baker
   src/grid_spec.cpp
   src/progress.cpp
   src/parallel_nodes.cpp
-  src/bake_csef.cpp)
+  src/bake_tsef.cpp
+  src/bake_tsef_switches.cpp
+  src/bake_csef.cpp
+  src/bake_region.cpp)
 add_library(csef::baker ALIAS csef_baker)
 # Exact weighted distance transforms (docs/distance_transform.md).
 target_sources(csef_baker PRIVATE

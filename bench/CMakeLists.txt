@@ -9,3 +9,4 @@ endfunction()
 
 include(runtime.cmake OPTIONAL)
 include(baker.cmake OPTIONAL)
+include(tsef.cmake OPTIONAL)

@@ -17,10 +17,12 @@ constexpr double kTwoPi = 2.0 * std::numbers::pi;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 // Returned by the arc objective outside the limits: Brent then simply avoids the point.
 constexpr double kInfeasible = 1e300;
-// Swivel-angle tolerances (rad): arc ends to 1e-13 so that an end minimum is exact to
-// rounding; interior minima to 1e-10 (f_e is quadratic there: value error ~1e-20).
-constexpr double kEndTol = 1e-13;
-constexpr double kMinTol = 1e-10;
+// Swivel-angle tolerances (rad): arc ends to 1e-12, so an end minimum is within ~1e-12 of
+// exact; interior minima to 1e-8 (f_e is quadratic there: value error ~1e-16).
+constexpr double kEndTol = 1e-12;
+constexpr double kMinTol = 1e-8;
+// Tolerance (weighted rad) of comparisons between sampled f_e values.
+constexpr double kSampleTol = 1e-4;
 
 // The representation of a revolute angle x (mod 2 pi) for limits [lo, hi] (hi - lo <= 2 pi):
 // x is moved by a multiple of 2 pi into [lo - g, hi + g) with g = (2 pi - (hi - lo)) / 2,
@@ -28,9 +30,11 @@ constexpr double kMinTol = 1e-10;
 // from the limits as possible: q stays continuous along and just beyond every feasible arc.
 double wrap_into(double x, double lo, double hi) noexcept {
   const double start = lo - 0.5 * (kTwoPi - (hi - lo));
-  double y = x - kTwoPi * std::floor((x - start) / kTwoPi);
-  if (y >= start + kTwoPi) y -= kTwoPi;  // rounding of the floor
-  if (y < start) y = start;
+  // Inputs are atan2 results shifted by at most pi: a couple of conditional steps beat
+  // floor() here (the sweep calls this six times per sample).
+  double y = x;
+  while (y < start) y += kTwoPi;
+  while (y >= start + kTwoPi) y -= kTwoPi;
   return y;
 }
 
@@ -49,7 +53,8 @@ Eigen::Vector3d local_hand(const ArmSegments& s, double q4) noexcept {
 
 }  // namespace
 
-SwivelSweep::SwivelSweep(int n) {
+SwivelSweep::SwivelSweep(int n, double max_joint_step)
+    : max_joint_step_(std::max(max_joint_step, 0.01)) {
   n = std::clamp(n, kMinSwivelSamples, kMaxSwivelSamples);
   cos_.resize(static_cast<std::size_t>(n));
   sin_.resize(static_cast<std::size_t>(n));
@@ -96,12 +101,32 @@ Eigen::Matrix3d SwivelFamily::rotation(double phi) const noexcept {
   return c_ + std::cos(phi) * d_ + std::sin(phi) * b_;
 }
 
-void SwivelFamily::joints_both(double c, double s, Joints& q0, Joints& q1) const noexcept {
+namespace {
+
+// atan2 to ~1e-5 rad (a degree-9 odd minimax polynomial on [0, 1] plus octant folding),
+// about 5x cheaper than std::atan2. Used only for the sweep's samples: every arc end and
+// minimiser is recomputed with the exact decomposition and checked against the limits.
+double atan2_approx(double y, double x) noexcept {
+  const double ax = std::abs(x), ay = std::abs(y);
+  const double mx = std::max(ax, ay), mn = std::min(ax, ay);
+  if (mx == 0.0) return 0.0;
+  const double t = mn / mx, t2 = t * t;
+  double r = t * (0.9998660 + t2 * (-0.3302995 + t2 * (0.1801410 + t2 * (-0.0851330 + t2 * 0.0208351))));
+  if (ay > ax) r = 0.5 * kPi - r;
+  if (x < 0.0) r = kPi - r;
+  return y < 0.0 ? -r : r;
+}
+
+}  // namespace
+
+template <bool Approximate>
+void SwivelFamily::decompose(double c, double s, Joints& q0, Joints& q1) const noexcept {
   // Only the entries the decomposition reads. R = R_x(a) R_y(b) R_z(c) has
   // R02 = sin b, R12 = -sin a cos b, R22 = cos a cos b; with a known, R_x(a)^T R =
   // R_y(b) R_z(c) gives sin c, cos c from its row 1 and cos b from its (2,2) entry. This
   // order stays accurate near the gimbal lock (cos b -> 0), unlike reading c from row 0.
   auto e = [&](int i, int j) { return c_(i, j) + c * d_(i, j) + s * b_(i, j); };
+  auto at2 = [](double y, double x) { return Approximate ? atan2_approx(y, x) : std::atan2(y, x); };
   const double r02 = e(0, 2), r12 = e(1, 2), r22 = e(2, 2);
   const double r10 = e(1, 0), r11 = e(1, 1), r20 = e(2, 0), r21 = e(2, 1);
   const double n = std::sqrt(r12 * r12 + r22 * r22);
@@ -109,15 +134,23 @@ void SwivelFamily::joints_both(double c, double s, Joints& q0, Joints& q1) const
   if (n > 1e-300) {
     sa = -r12 / n;
     ca = r22 / n;
-    a = std::atan2(-r12, r22);
+    a = at2(-r12, r22);
   }
-  const double b = std::atan2(r02, n);
-  const double cc = std::atan2(ca * r10 + sa * r20, ca * r11 + sa * r21);
+  const double b = at2(r02, n);
+  const double cc = at2(ca * r10 + sa * r20, ca * r11 + sa * r21);
   // Branch 0: (a, b, c); branch 1: (a + pi, pi - b, c + pi). q = (-a, -b, c).
   q0 << wrap_into(-a, lower_[0], upper_[0]), wrap_into(-b, lower_[1], upper_[1]),
       wrap_into(cc, lower_[2], upper_[2]), q4_;
   q1 << wrap_into(-a - kPi, lower_[0], upper_[0]), wrap_into(b - kPi, lower_[1], upper_[1]),
       wrap_into(cc + kPi, lower_[2], upper_[2]), q4_;
+}
+
+void SwivelFamily::joints_both(double c, double s, Joints& q0, Joints& q1,
+                               bool approximate) const noexcept {
+  if (approximate)
+    decompose<true>(c, s, q0, q1);
+  else
+    decompose<false>(c, s, q0, q1);
 }
 
 SwivelFamily::Joints SwivelFamily::joints(int branch, double phi) const noexcept {
@@ -147,10 +180,6 @@ int SwivelFamily::binding_joint(const Joints& q) const noexcept {
 
 namespace {
 
-// Joint-space resolution of the sweep (rad): consecutive samples whose q differ by more
-// (in any joint, mod 2 pi) are bisected. Uniform steps in phi are uneven in q: near the
-// gimbal lock q2 = +-pi/2, q1 and q3 turn fast, and narrow arcs and minima hide there.
-constexpr double kMaxJointStep = 0.15;
 constexpr int kMaxRefinedSamples = 2 * kMaxSwivelSamples;
 
 // The per-target working state of solve_swivel: the swivel samples (the uniform sweep plus
@@ -163,7 +192,10 @@ struct SweepSamples {
   std::array<double, kMaxRefinedSamples> f[2];
   std::array<double, kMaxRefinedSamples> dq;  // joint step to the next sample (rad)
 
-  std::size_t idx(int i) const noexcept { return static_cast<std::size_t>(((i % n) + n) % n); }
+  std::size_t idx(int i) const noexcept {
+    if (i >= 0 && i < n) return static_cast<std::size_t>(i);  // the common case: no division
+    return static_cast<std::size_t>(((i % n) + n) % n);
+  }
   /// phi of sample i for any integer i, unwrapped: phi(i + n) = phi(i) + 2 pi.
   double phi_at(int i) const noexcept {
     const int wraps = (i >= 0) ? i / n : -((-i + n - 1) / n);
@@ -173,7 +205,12 @@ struct SweepSamples {
 
 double circular_step(const SwivelFamily::Joints& a, const SwivelFamily::Joints& b) noexcept {
   double d = 0.0;
-  for (int j = 0; j < 3; ++j) d = std::max(d, std::abs(std::remainder(a[j] - b[j], kTwoPi)));
+  // Both angles lie in one window of width 2 pi, so |a - b| < 2 pi: fold once (cheaper
+  // than std::remainder, which dominated the sweep's profile).
+  for (int j = 0; j < 3; ++j) {
+    const double x = std::abs(a[j] - b[j]);
+    d = std::max(d, x > kPi ? kTwoPi - x : x);
+  }
   return d;
 }
 
@@ -181,7 +218,9 @@ class ArcSolver {
  public:
   ArcSolver(const SwivelFamily& fam, const SwivelSweep& sweep, const CsefDefinition* cost,
             const SweepSamples& s, SwivelSolution& out) noexcept
-      : fam_(fam), sweep_(sweep), cost_(cost), s_(s), out_(out), n_(s.n) {}
+      : fam_(fam), sweep_(sweep), cost_(cost), s_(s), out_(out), n_(s.n) {
+    if (cost != nullptr) lipschitz_ = cost->weights.head(3).norm();
+  }
 
   void branch(int b) noexcept {
     b_ = b;
@@ -283,30 +322,57 @@ class ArcSolver {
     }
     if (cost_ != nullptr) {
       const auto& f = s_.f[b_];
+      // Candidate brackets for Brent: every local minimum of the sampled sequence (arc
+      // ends included as members of the sequence), each with a lower bound on f inside
+      // it: f_e is L-Lipschitz in the max-norm of q (L = |w| over the shoulder joints)
+      // and q moves at most ~dq between samples. Brackets are refined best bound first and
+      // skipped once their bound cannot beat the arc's minimum so far (safety factor 1.5).
+      struct Bracket {
+        double lo, hi, bound;
+      };
+      std::array<Bracket, 32> br;
+      int nb = 0;
+      auto push = [&](double lo, double hi, double fmin, double dq) {
+        const Bracket c{lo, hi, fmin - 1.5 * lipschitz_ * dq};
+        if (nb < static_cast<int>(br.size())) {
+          br[static_cast<std::size_t>(nb++)] = c;
+        } else if (c.bound < arc.value) {  // full: refine at once, unpruned
+          consider(arc, brent_minimize(cost_fn(), lo, hi, kMinTol).first, false);
+        }
+      };
       int best_k = i0;
       for (int k = i0; k <= i1; ++k) {
         const double fk = f[idx(k)];
         if (fk < f[idx(best_k)]) best_k = k;
         const double left = (k == i0 && !full) ? f_begin : f[idx(k - 1)];
         const double right = (k == i1 && !full) ? f_end : f[idx(k + 1)];
-        if (!((fk < left && fk <= right) || (fk <= left && fk < right))) continue;
+        // Compared with a tolerance: sampled values carry the approximate atan2's error
+        // (~2e-5), and a minimum must not slip out of its bracket because of it.
+        if (!(fk <= left + kSampleTol && fk <= right + kSampleTol)) continue;
         const double lo = (k == i0 && !full) ? begin : s_.phi_at(k - 1);
         const double hi = (k == i1 && !full) ? end : s_.phi_at(k + 1);
-        consider(arc, brent_minimize(cost_fn(), lo, hi, kMinTol).first, false);
+        push(lo, hi, fk, std::max(s_.dq[idx(k - 1)], s_.dq[idx(k)]));
       }
-      // An arc end below its neighbouring sample is a local minimum of the sampled
-      // sequence too: the true minimum may lie just inside the end, so search that bracket
-      // (Brent returns the end itself when f keeps decreasing up to it).
+      // An arc end below its neighbouring sample: the true minimum may lie just inside
+      // the end (Brent returns the end itself when f keeps decreasing up to it).
       if (!full && i0 <= i1) {
-        if (f_begin < f[idx(i0)])
-          consider(arc, brent_minimize(cost_fn(), begin, s_.phi_at(i0), kMinTol).first, false);
-        if (f_end < f[idx(i1)])
-          consider(arc, brent_minimize(cost_fn(), s_.phi_at(i1), end, kMinTol).first, false);
+        if (f_begin < f[idx(i0)] + kSampleTol)
+          push(begin, i0 < i1 ? s_.phi_at(i0 + 1) : end, f_begin, s_.dq[idx(i0 - 1)]);
+        if (f_end < f[idx(i1)] + kSampleTol)
+          push(i0 < i1 ? s_.phi_at(i1 - 1) : begin, end, f_end, s_.dq[idx(i1)]);
       }
       if (i0 <= i1) {
         consider(arc, s_.phi_at(best_k), false);
-      } else {
-        consider(arc, brent_minimize(cost_fn(), begin, end, kMinTol).first, false);
+      } else {  // a narrow arc between two samples
+        push(begin, end, std::min(f_begin, f_end), s_.dq[idx(i0)]);
+      }
+      std::sort(br.begin(), br.begin() + nb,
+                [](const Bracket& x, const Bracket& y) { return x.bound < y.bound; });
+      for (int i = 0; i < nb; ++i) {
+        const Bracket& c = br[static_cast<std::size_t>(i)];
+        if (!(c.bound < arc.value)) break;
+        if (!cost_->signed_inside && arc.value <= 0.0) break;  // unsigned f_e >= 0: optimal
+        consider(arc, brent_minimize(cost_fn(), c.lo, c.hi, kMinTol).first, false);
       }
     } else if (i0 <= i1) {
       consider(arc, s_.phi_at(i0), false);
@@ -322,6 +388,7 @@ class ArcSolver {
   SwivelSolution& out_;
   int n_;
   int b_ = 0;
+  double lipschitz_ = 0.0;  // of f_e along the swivel, per rad of shoulder-joint motion
 };
 
 }  // namespace
@@ -336,14 +403,26 @@ void solve_swivel(const SwivelFamily& family, const SwivelSweep& sweep, const Cs
   SweepSamples s;
   const int n = sweep.size();
   SwivelFamily::Joints first = SwivelFamily::Joints::Zero(), last = first;
-  auto push = [&](double phi, const SwivelFamily::Joints* qs) {
+  auto push = [&](double phi, const SwivelFamily::Joints* qa) {
+    // Samples are decomposed with the approximate atan2 (~1e-5 rad); within 1e-4 rad of a
+    // limit they are redone exactly, so that every sample's feasibility is exact and the
+    // arc-end searches start from a true sign change.
+    SwivelFamily::Joints exact[2];
+    const SwivelFamily::Joints* qs = qa;
+    double mb[2] = {family.margin(qa[0]), family.margin(qa[1])};
+    if (std::abs(mb[0]) < 1e-4 || std::abs(mb[1]) < 1e-4) {
+      family.joints_both(std::cos(phi), std::sin(phi), exact[0], exact[1]);
+      qs = exact;
+      mb[0] = family.margin(exact[0]);
+      mb[1] = family.margin(exact[1]);
+    }
     const std::size_t k = static_cast<std::size_t>(s.n++);
     if (k == 0) first = qs[0];
     else s.dq[k - 1] = circular_step(last, qs[0]);
     last = qs[0];
     s.phi[k] = phi;
     for (int b = 0; b < 2; ++b) {
-      const double m = family.margin(qs[b]);
+      const double m = mb[b];
       s.m[b][k] = m;
       double f = kInf;
       if (cost != nullptr && m <= 0.0) {
@@ -354,28 +433,28 @@ void solve_swivel(const SwivelFamily& family, const SwivelSweep& sweep, const Cs
     }
   };
   int reserve = n;  // uniform samples still to push: refinement never takes their room
-  // Bisects (pa, pb) while the joint step exceeds kMaxJointStep, pushing the midpoints in
+  // Bisects (pa, pb) while the joint step exceeds the sweep's resolution, pushing the midpoints in
   // increasing order. Both branches share the step: branch 1 is branch 0 turned by pi in
   // q1 and q3 and reflected in q2.
   auto refine = [&](auto&& self, double pa, const SwivelFamily::Joints& qa, double pb,
                     const SwivelFamily::Joints& qb, int depth) -> void {
     if (depth >= 24 || s.n + reserve >= kMaxRefinedSamples ||
-        circular_step(qa, qb) <= kMaxJointStep)
+        circular_step(qa, qb) <= sweep.max_joint_step())
       return;
     const double pm = 0.5 * (pa + pb);
     SwivelFamily::Joints qm[2];
-    family.joints_both(std::cos(pm), std::sin(pm), qm[0], qm[1]);
+    family.joints_both(std::cos(pm), std::sin(pm), qm[0], qm[1], true);
     self(self, pa, qa, pm, qm[0], depth + 1);
     push(pm, qm);
     self(self, pm, qm[0], pb, qb, depth + 1);
   };
   SwivelFamily::Joints q[2], next[2];
-  family.joints_both(sweep.cos(0), sweep.sin(0), q[0], q[1]);
+  family.joints_both(sweep.cos(0), sweep.sin(0), q[0], q[1], true);
   for (int i = 0; i < n; ++i) {
     push(sweep.phi(i), q);
     --reserve;
     const int j = (i + 1) % n;
-    family.joints_both(sweep.cos(j), sweep.sin(j), next[0], next[1]);
+    family.joints_both(sweep.cos(j), sweep.sin(j), next[0], next[1], true);
     refine(refine, sweep.phi(i), q[0], sweep.phi(i + 1), next[0], 0);
     q[0] = next[0];
     q[1] = next[1];

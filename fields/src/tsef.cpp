@@ -77,6 +77,8 @@ std::string validate(const TsefDefinition& def) {
     return "damping: must be finite and >= 0 (m)";
   if (def.swivel_samples < kMinSwivelSamples || def.swivel_samples > kMaxSwivelSamples)
     return "swivel_samples: " + std::to_string(def.swivel_samples) + ", need 16 to 1024";
+  if (!(def.swivel_joint_step >= 0.01 && def.swivel_joint_step <= 1.0))
+    return "swivel_joint_step: must be in [0.01, 1] rad";
   if (!std::isfinite(def.q_fill)) return "q_fill: must be finite";
   const double f_max = max_field_on_limits(def.field, info);
   if (!std::isfinite(def.penalty) || !(def.penalty > f_max))
@@ -99,7 +101,7 @@ void reach_box(const TsefDefinition& def, TaskVector& lower, TaskVector& upper) 
 }
 
 TsefSolver::TsefSolver(TsefDefinition def)
-    : def_(std::move(def)), error_(validate(def_)), sweep_(def_.swivel_samples) {}
+    : def_(std::move(def)), error_(validate(def_)), sweep_(def_.swivel_samples, def_.swivel_joint_step) {}
 
 TsefSample TsefSolver::not_ok(TsefStatus status) const noexcept {
   TsefSample s;

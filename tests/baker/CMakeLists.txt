@@ -4,3 +4,4 @@ csef_add_test(baker_tests
 csef_add_test(distance_transform_tests
   SOURCES test_distance_transform.cpp
   LIBS csef::baker)
+csef_add_test(tsef_baker_tests SOURCES test_bake_tsef.cpp LIBS csef::baker)

@@ -125,10 +125,11 @@ TEST_CASE("swivel: q is continuous and within the limits along every arc") {
   CHECK(arcs > 200);
 }
 
-TEST_CASE("swivel: the default sweep density has converged (64 vs 1024 samples)") {
+TEST_CASE("swivel: the default sweep has converged (vs 1024 samples, 0.02 rad steps)") {
   for (Side side : {Side::Right, Side::Left}) {
     TsefDefinition coarse = paper_upper_limb4_tsef(side), fine = coarse;
     fine.swivel_samples = 1024;
+    fine.swivel_joint_step = 0.02;
     const TsefSolver a(coarse), b(fine);
     const UpperLimb4& arm = std::get<UpperLimb4>(coarse.model);
     std::mt19937_64 rng(24);

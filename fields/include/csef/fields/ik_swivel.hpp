@@ -34,13 +34,20 @@ inline constexpr int kMinSwivelSamples = 16;
 inline constexpr int kMaxSwivelSamples = 1024;
 inline constexpr int kMaxSwivelArcs = 16;
 
+/// Default joint-space resolution of the sweep (rad), from the convergence check.
+inline constexpr double kDefaultSwivelJointStep = 0.15;
+
 /// The fixed swivel angles phi_i = 2 pi i / n of a sweep, with their cos and sin, computed
-/// once and shared read-only (by every voxel and thread of a bake).
+/// once and shared read-only (by every voxel and thread of a bake), and the joint-space
+/// resolution: consecutive samples whose q differ by more than max_joint_step (rad, any
+/// shoulder joint) are bisected, because uniform steps in phi are very uneven in q (near
+/// the gimbal lock q2 = +-pi/2, q1 and q3 turn fast and narrow arcs hide there).
 class SwivelSweep {
  public:
-  /// n is clamped to [kMinSwivelSamples, kMaxSwivelSamples].
-  explicit SwivelSweep(int n);
+  /// n is clamped to [kMinSwivelSamples, kMaxSwivelSamples], max_joint_step to >= 0.01.
+  explicit SwivelSweep(int n, double max_joint_step = kDefaultSwivelJointStep);
   int size() const noexcept { return static_cast<int>(cos_.size()); }
+  double max_joint_step() const noexcept { return max_joint_step_; }
   /// phi_i (rad) for any integer i (unwrapped: i may be negative or >= size()).
   double phi(int i) const noexcept;
   double cos(int i) const noexcept { return cos_[static_cast<std::size_t>(i)]; }
@@ -48,6 +55,7 @@ class SwivelSweep {
 
  private:
   std::vector<double> cos_, sin_;
+  double max_joint_step_ = kDefaultSwivelJointStep;
 };
 
 /// The self-motion family of one hand target: fixed q4 and R_s(phi).
@@ -71,7 +79,9 @@ class SwivelFamily {
   /// Joints of Euler branch 0 and 1 at the swivel angle with cos c and sin s; each shoulder
   /// angle is the representation (mod 2 pi) within [lower - g, upper + g), g half the
   /// joint's infeasible gap 2 pi - (upper - lower), so q is continuous across the limits.
-  void joints_both(double c, double s, Joints& branch0, Joints& branch1) const noexcept;
+  /// `approximate` uses an atan2 good to ~1e-5 rad (the sweep's samples only).
+  void joints_both(double c, double s, Joints& branch0, Joints& branch1,
+                   bool approximate = false) const noexcept;
   /// Joints of one branch at swivel angle phi (rad).
   Joints joints(int branch, double phi) const noexcept;
   /// Signed joint-limit margin (rad): max over the shoulder joints of the circular
@@ -82,6 +92,9 @@ class SwivelFamily {
   int binding_joint(const Joints& q) const noexcept;
 
  private:
+  template <bool Approximate>
+  void decompose(double c, double s, Joints& q0, Joints& q1) const noexcept;
+
   Eigen::Matrix3d c_ = Eigen::Matrix3d::Zero();  // t t^T R_0
   Eigen::Matrix3d d_ = Eigen::Matrix3d::Zero();  // R_0 - t t^T R_0
   Eigen::Matrix3d b_ = Eigen::Matrix3d::Zero();  // [t]x R_0
@@ -112,7 +125,7 @@ struct SwivelSolution {
 };
 
 /// Finds every feasible arc of both branches from the sweep: sign changes of the margin
-/// between samples are refined to 1e-13 rad (the arc end kept on the feasible side), and
+/// between samples are refined to 1e-12 rad (the arc end kept on the feasible side), and
 /// narrow arcs falling between two samples are caught by minimising the margin around
 /// each near-feasible local minimum. With `cost`, also minimises f_e on every arc globally:
 /// every local minimum of the sampled f_e (and the best sample) is refined by Brent's

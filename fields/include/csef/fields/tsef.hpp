@@ -23,7 +23,7 @@ namespace csef::fields {
 using ArmModel = std::variant<PlanarArm2, UpperLimb4>;
 
 inline constexpr double kDefaultTsefPenalty = 1000.0;  ///< weighted rad
-inline constexpr int kDefaultSwivelSamples = 64;       ///< from the convergence check (docs/tsef.md)
+inline constexpr int kDefaultSwivelSamples = 32;       ///< from the convergence check (docs/tsef.md)
 
 struct TsefDefinition {
   ArmModel model;
@@ -33,6 +33,7 @@ struct TsefDefinition {
   double q_fill = 0.0;        ///< q* entries of unreachable points (rad); files allow no NaN
   double damping = kDefaultTsefDamping;  ///< lambda of J#_lambda (m), >= 0
   int swivel_samples = kDefaultSwivelSamples;  ///< upper limb sweep density, 16..1024
+  double swivel_joint_step = kDefaultSwivelJointStep;  ///< sweep resolution in q (rad), 0.01..1
 
   const ModelInfo& info() const noexcept;
   int dof() const noexcept { return info().dof; }
@@ -41,7 +42,7 @@ struct TsefDefinition {
 
 /// Checks a definition: a valid CSEF with the model's dof, p0 with task_dim finite entries,
 /// positive segment lengths, finite penalty above max f_e over Omega_0, damping >= 0,
-/// swivel_samples in 16..1024; upper limb: shoulder limits spanning at most 2 pi and elbow
+/// swivel_samples in 16..1024, swivel_joint_step in [0.01, 1]; upper limb: shoulder limits spanning at most 2 pi and elbow
 /// limits within [-pi/2, pi/2] (so q4 is unique). Empty when valid, else one line.
 std::string validate(const TsefDefinition& def);
 

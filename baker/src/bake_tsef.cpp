@@ -1,0 +1,118 @@
+#include "csef/baker/bake_tsef.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <mutex>
+
+#include "csef/baker/bake_csef.hpp"  // format_bytes
+#include "csef/baker/parallel_nodes.hpp"
+#include "csef/baker/progress.hpp"
+
+namespace csef::baker {
+
+Result<GridSpec> default_tsef_grid(const fields::TsefDefinition& def, double spacing) {
+  if (const std::string bad = fields::validate(def); !bad.empty()) return make_error(bad);
+  if (!(spacing > 0.0) || !std::isfinite(spacing))
+    return make_error("spacing: must be positive and finite (m)");
+  fields::TaskVector lo, hi;
+  fields::reach_box(def, lo, hi);
+  const int d = def.task_dim();
+  fields::JointVector lower(d), upper(d);
+  std::vector<int> counts(static_cast<std::size_t>(d));
+  for (int i = 0; i < d; ++i) {
+    const double half = std::ceil((hi[i] - def.p0[i]) / spacing - 1e-9);
+    if (half > 5000.0) return make_error("spacing: " + std::to_string(spacing) + " m is too fine");
+    lower[i] = def.p0[i] - half * spacing;
+    upper[i] = def.p0[i] + half * spacing;
+    counts[static_cast<std::size_t>(i)] = 2 * static_cast<int>(half) + 1;
+  }
+  return make_grid(lower, upper, counts);
+}
+
+std::uint64_t estimate_tsef_bytes(const GridSpec& grid, int dof, int task_dim) noexcept {
+  // float: value, runner_up, q_star (dof), gradient (task_dim); uint8: count, reachable, branch
+  const int floats = 2 + dof + task_dim;
+  const std::uint64_t f = estimate_bytes(grid, floats);
+  const std::uint64_t n = grid.node_count();
+  const std::uint64_t total = f + 3 * n;
+  return (total < f || n > total) ? UINT64_MAX : total;
+}
+
+Result<TsefBake> bake_tsef(const fields::TsefDefinition& def, const GridSpec& grid,
+                           const TsefBakeOptions& options) {
+  const fields::TsefSolver solver(def);
+  if (!solver.ok()) return make_error(solver.error());
+  const int td = def.task_dim(), dof = def.dof();
+  if (grid.dim() != td)
+    return make_error("grid: " + std::to_string(grid.dim()) + " axes but the " + def.info().name +
+                      " task space has " + std::to_string(td));
+  for (int i = 0; i < grid.dim(); ++i)
+    if (!grid.axes[static_cast<std::size_t>(i)].valid())
+      return make_error("grid axis " + std::to_string(i + 1) + ": needs finite min < max, count >= 2");
+  const std::uint64_t need = estimate_tsef_bytes(grid, dof, td);
+  if (need > options.max_memory)
+    return make_error("grid: " + format_bytes(need) + " needed for " +
+                      std::to_string(grid.node_count()) + " voxels, --max-memory allows " +
+                      format_bytes(options.max_memory));
+
+  TsefBake out;
+  out.definition = def;
+  out.grid = grid;
+  out.dof = dof;
+  out.task_dim = td;
+  const std::uint64_t n = grid.node_count();
+  const auto udof = static_cast<std::uint64_t>(dof), utd = static_cast<std::uint64_t>(td);
+  out.value.resize(n);
+  out.q_star.resize(n * udof);
+  out.branch_count.resize(n);
+  out.runner_up.resize(n);
+  out.reachable.resize(n);
+  out.best_branch.resize(n);
+  out.gradient.resize(n * utd);
+
+  std::mutex stats_mutex;  // once per row: integer sums and a max, so order does not matter
+  TsefBakeStats stats;
+  Progress progress("bake tsef", n, Progress::should_show(options.quiet));
+  const auto t0 = std::chrono::steady_clock::now();
+  parallel_rows(grid, options.threads, progress, [&](std::uint64_t first, std::uint64_t count) {
+    TsefBakeStats local;
+    double p_raw[fields::kMaxTaskDim];
+    fields::TaskVector p(td);
+    for (std::uint64_t i = first; i < first + count; ++i) {
+      grid.node(i, p_raw);
+      for (int k = 0; k < td; ++k) p[k] = p_raw[k];
+      const fields::TsefSample s = solver.solve(p);
+      out.value[i] = static_cast<float>(s.value);
+      out.runner_up[i] = static_cast<float>(s.runner_up);
+      out.branch_count[i] = static_cast<std::uint8_t>(std::min(s.branch_count, 255));
+      out.reachable[i] = s.reachable() ? 1 : 0;
+      out.best_branch[i] = s.best_branch >= 0 ? static_cast<std::uint8_t>(s.best_branch) : 255;
+      for (int k = 0; k < dof; ++k) out.q_star[i * udof + k] = static_cast<float>(s.q_star[k]);
+      for (int k = 0; k < td; ++k) out.gradient[i * utd + k] = static_cast<float>(s.gradient[k]);
+      ++local.branch_histogram[static_cast<std::size_t>(
+          std::min(s.branch_count, kBranchHistogramBins - 1))];
+      if (s.reachable()) {
+        ++local.reachable_voxels;
+        local.limit_active_voxels += s.active_joint >= 0;
+        local.max_fk_error = std::max(local.max_fk_error, s.fk_error);
+      }
+    }
+    const std::lock_guard lock(stats_mutex);
+    stats.reachable_voxels += local.reachable_voxels;
+    stats.limit_active_voxels += local.limit_active_voxels;
+    stats.max_fk_error = std::max(stats.max_fk_error, local.max_fk_error);
+    for (int b = 0; b < kBranchHistogramBins; ++b)
+      stats.branch_histogram[static_cast<std::size_t>(b)] +=
+          local.branch_histogram[static_cast<std::size_t>(b)];
+  });
+  progress.finish();
+  stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  stats.voxels = n;
+  stats.threads = resolve_threads(options.threads);
+  out.stats = stats;
+  return out;
+}
+
+}  // namespace csef::baker
