@@ -25,3 +25,20 @@ add_library(formats_public_headers_check OBJECT public_headers_check.cpp)
 target_link_libraries(formats_public_headers_check PRIVATE csef::formats)
 csef_target_warnings(formats_public_headers_check)
 add_dependencies(formats_tests formats_public_headers_check)
+
+# OctoMap trees (docs/octomap.md). The tests open the files with OctoMap itself
+# (AbstractOcTree::read, ColorOcTree) and dynamic_cast to the private ErgoOcTree, so they
+# link OctoMap and see formats/src; csef::formats does not pass OctoMap on.
+csef_add_test(octomap_tests
+  SOURCES
+    test_octomap.cpp
+    test_octomap_errors.cpp
+    test_octomap_support.cpp
+    test_support.cpp
+  LIBS csef::formats octomap octomath)
+target_include_directories(octomap_tests PRIVATE ${PROJECT_SOURCE_DIR}/formats/src)
+# octomap_io.hpp must compile with csef::formats alone and must not pull in OctoMap.
+add_library(octomap_public_header_check OBJECT test_octomap_header_check.cpp)
+target_link_libraries(octomap_public_header_check PRIVATE csef::formats)
+csef_target_warnings(octomap_public_header_check)
+add_dependencies(octomap_tests octomap_public_header_check)
