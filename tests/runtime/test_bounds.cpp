@@ -164,6 +164,25 @@ TEMPLATE_TEST_CASE("an empty grid answers NotLoaded with zeros", "[runtime][boun
   REQUIRE(value == 0.0);
 }
 
+TEST_CASE("a moved-from grid answers NotLoaded", "[runtime][bounds]") {
+  std::mt19937_64 rng(450);
+  const std::array<Axis, 3> axes = random_axes<3>(rng);
+  Grid<3> a = make_grid<3>(axes, random_values(rng, node_count<3>(axes)));
+  const Vec<3> q = random_cell_interior<3>(rng, axes);
+  const double expected = a.sample(q).value;
+  Grid<3> b = std::move(a);
+  REQUIRE(b.sample(q).value == expected);
+  REQUIRE(a.sample(q).status == Status::NotLoaded);  // NOLINT(bugprone-use-after-move)
+  REQUIRE(a.sample(q).value == 0.0);
+  Grid<3> c;
+  c = std::move(b);
+  REQUIRE(c.sample(q).value == expected);
+  REQUIRE(b.sample(q).status == Status::NotLoaded);  // NOLINT(bugprone-use-after-move)
+  const Grid<3> d = c;                               // copies keep their box
+  REQUIRE(d.sample(q).value == expected);
+  REQUIRE(c.sample(q).value == expected);
+}
+
 TEST_CASE("sample_batch matches sample and skips null outputs", "[runtime][bounds]") {
   std::mt19937_64 rng(400);
   const std::array<Axis, 3> axes = random_axes<3>(rng);

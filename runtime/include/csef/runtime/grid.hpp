@@ -94,11 +94,35 @@ class Grid {
   template <bool kHermite>
   Sample<D> evaluate_outside(const Point& q) const noexcept;
 
+  // Box bounds for the fast-path test. An empty grid's box, default-constructed or moved
+  // from, is inverted (+inf, -inf): every query of it fails the test and reaches the cold
+  // path, which answers NotLoaded. Moving resets the source, so a moved-from Grid (whose
+  // vectors are empty) can never take the fast path into missing data.
+  struct Box {
+    std::array<double, D> lo = filled(std::numeric_limits<double>::infinity());
+    std::array<double, D> hi = filled(-std::numeric_limits<double>::infinity());
+
+    Box() = default;
+    Box(const Box&) = default;
+    Box& operator=(const Box&) = default;
+    Box(Box&& other) noexcept : lo(other.lo), hi(other.hi) { other.reset(); }
+    Box& operator=(Box&& other) noexcept {
+      if (this != &other) {
+        lo = other.lo;
+        hi = other.hi;
+        other.reset();
+      }
+      return *this;
+    }
+    void reset() noexcept {
+      lo = filled(std::numeric_limits<double>::infinity());
+      hi = filled(-std::numeric_limits<double>::infinity());
+    }
+    bool inverted() const noexcept { return !(lo[0] <= hi[0]); }
+  };
+
   std::array<Axis, D> axes_{};
-  // Box bounds for the fast-path test. An empty grid's box is inverted (+inf, -inf), so
-  // every query of it fails the test and reaches the cold path, which answers NotLoaded.
-  std::array<double, D> lo_ = filled(std::numeric_limits<double>::infinity());
-  std::array<double, D> hi_ = filled(-std::numeric_limits<double>::infinity());
+  Box box_;
   std::array<std::size_t, D> strides_{};
   std::array<double, D> inv_spacing_{};
   std::array<double, D> spacing_{};

@@ -41,8 +41,8 @@ Result<Grid<D>> Grid<D>::create(const std::array<Axis, D>& axes, std::vector<flo
   Grid grid;
   grid.axes_ = axes;
   for (int k = 0; k < D; ++k) {
-    grid.lo_[k] = axes[k].min;
-    grid.hi_[k] = axes[k].max;
+    grid.box_.lo[k] = axes[k].min;
+    grid.box_.hi[k] = axes[k].max;
   }
   std::size_t stride = 1;
   for (int k = D - 1; k >= 0; --k) {  // row-major: axis D-1 is contiguous
@@ -69,7 +69,7 @@ inline Sample<D> Grid<D>::evaluate(const Point& q) const noexcept {
   // empty grid (inverted box). Combined without branches; one well-predicted branch.
   int outside = 0;
   for (int k = 0; k < D; ++k) {
-    outside |= static_cast<int>(!(q[k] >= lo_[k])) | static_cast<int>(!(q[k] <= hi_[k]));
+    outside |= static_cast<int>(!(q[k] >= box_.lo[k])) | static_cast<int>(!(q[k] <= box_.hi[k]));
   }
   if (outside != 0) [[unlikely]] {
     return evaluate_outside<kHermite>(q);
@@ -86,10 +86,11 @@ template <bool kHermite>
   std::size_t node = 0;
   std::array<double, D> t;
   for (int k = 0; k < D; ++k) {
-    const double x = std::min((q[k] - lo_[k]) * inv_spacing_[k], x_max_[k]);
+    const double x = std::min((q[k] - box_.lo[k]) * inv_spacing_[k], x_max_[k]);
     const int i = std::min(static_cast<int>(x), last_cell_[k]);
     t[k] = x - static_cast<double>(i);
-    node += static_cast<std::size_t>(i) * strides_[k];
+    // The last axis is contiguous (stride 1): no multiply for it.
+    node += k == D - 1 ? static_cast<std::size_t>(i) : static_cast<std::size_t>(i) * strides_[k];
   }
 
   Sample<D> s;
@@ -114,7 +115,7 @@ template <int D>
 template <bool kHermite>
 [[gnu::noinline, gnu::cold]] Sample<D> Grid<D>::evaluate_outside(const Point& q) const noexcept {
   Sample<D> s;
-  if (values_.empty()) return s;  // value 0, gradient 0, NotLoaded
+  if (values_.empty() || box_.inverted()) return s;  // value 0, gradient 0, NotLoaded
   for (int k = 0; k < D; ++k) {
     if (!std::isfinite(q[k])) {
       s.value = max_value_;
@@ -123,7 +124,7 @@ template <bool kHermite>
     }
   }
   Point qc;
-  for (int k = 0; k < D; ++k) qc[k] = std::min(std::max(q[k], lo_[k]), hi_[k]);
+  for (int k = 0; k < D; ++k) qc[k] = std::min(std::max(q[k], box_.lo[k]), box_.hi[k]);
   s = interior<kHermite>(qc);
   // First-order extension from the nearest box point: continuous in value at the box
   // surface, and the gradient keeps pointing the way the field rises inside.
