@@ -30,6 +30,10 @@ const char* const kKeys[] = {
     "subject.arm",     "subject.lower",  "subject.upper",
     "task.name",       "task.preset",    "task.region",       "task.q_opt",
     "task.epsilon",    "task.weights",   "task.box_lower",    "task.box_upper",
+    "task.assessor",   "task.tau",       "task.targets",
+    "assessor.abduction_threshold_deg", "assessor.shoulder_half_width", "assessor.side_threshold",
+    "assessor.shoulder_raised", "assessor.arm_supported", "assessor.wrist", "assessor.wrist_twist",
+    "assessor.muscle_use", "assessor.force", "assessor.neck", "assessor.trunk", "assessor.legs",
     "grid.points",     "grid.store_gradient",
     "output.file",
 };
@@ -72,6 +76,63 @@ bool read(const Reader& r, const std::string& key, T& out, Parse parse, std::opt
   }
   out = v.value();
   return true;
+}
+
+// The [assessor] section and task.assessor / task.tau. Keys of an assessor are errors when
+// the region is not an assessor's, so a config never carries settings that do nothing.
+std::optional<Error> read_assessor(const Reader& r, BakeConfig& c) {
+  static const char* const keys[] = {
+      "task.assessor", "task.tau", "assessor.abduction_threshold_deg",
+      "assessor.shoulder_half_width", "assessor.side_threshold", "assessor.shoulder_raised",
+      "assessor.arm_supported", "assessor.wrist", "assessor.wrist_twist", "assessor.muscle_use",
+      "assessor.force", "assessor.neck", "assessor.trunk", "assessor.legs"};
+  const bool needs = c.assessor.has_value() || c.q_opt_from_assessor;
+  for (const char* key : keys)
+    if (r.has(key) && !needs)
+      return r.bad(key, "only used with task.region = assessor or task.q_opt = assessor");
+  if (!needs) return std::nullopt;
+  if (c.model != "upper_limb4")
+    return r.missing("field.model = upper_limb4", "the RULA assessor scores the 4-DoF upper limb");
+  AssessorConfig a;
+  if (r.has("task.assessor") && std::string(trim(r.raw("task.assessor"))) != "rula")
+    return r.bad("task.assessor", "unknown assessor (expected rula)");
+  std::optional<Error> err;
+  auto score = [](const std::string& s) -> Result<double> {
+    Result<double> v = parse_real(s);
+    if (v && !(v.value() >= 1.0 && v.value() <= 7.0)) return make_error("must be in [1, 7]");
+    return v;
+  };
+  read(r, "task.tau", a.tau, score, err);
+  if (err) return err;
+  if (c.assessor && !r.has("task.tau"))
+    return r.missing("task.tau", "the score threshold of the assessor's region");
+  auto real = [](const std::string& s) { return parse_real(s); };
+  read(r, "assessor.abduction_threshold_deg", a.rula.abduction_threshold_deg, real, err) &&
+      read(r, "assessor.shoulder_half_width", a.rula.shoulder_half_width_m, real, err) &&
+      read(r, "assessor.side_threshold", a.rula.side_threshold_m, real, err) &&
+      read(r, "assessor.shoulder_raised", a.rula.shoulder_raised, parse_bool, err) &&
+      read(r, "assessor.arm_supported", a.rula.arm_supported, parse_bool, err);
+  if (err) return err;
+  auto int_key = [&](const char* key, int& out, int lo, int hi) {
+    if (err) return;
+    read(r, key, out, [&](const std::string& s) -> Result<int> {
+      Result<long long> v = parse_integer(s, lo, hi);
+      if (!v) return make_error(v.error());
+      return static_cast<int>(v.value());
+    }, err);
+  };
+  int_key("assessor.wrist", a.rula.wrist, 1, 4);
+  int_key("assessor.wrist_twist", a.rula.wrist_twist, 1, 2);
+  int_key("assessor.muscle_use", a.rula.muscle_use_a, 0, 1);
+  int_key("assessor.force", a.rula.force_a, 0, 3);
+  int_key("assessor.neck", a.rula.neck, 1, 6);
+  int_key("assessor.trunk", a.rula.trunk, 1, 6);
+  int_key("assessor.legs", a.rula.legs, 1, 2);
+  if (err) return err;
+  if (Result<void> v = fields::validate(a.rula); !v)
+    return make_error(r.path() + ": [assessor]: " + v.error());
+  c.assessor = a;  // also kept for q_opt = assessor with an analytic region
+  return std::nullopt;
 }
 
 }  // namespace
@@ -126,12 +187,17 @@ Result<BakeConfig> load_bake_config(const std::string& path) {
       read(r, "subject.upper_arm", c.subject.upper_arm, positive, err) &&
       read(r, "subject.forearm", c.subject.forearm, positive, err);
   if (err) return *err;
+  c.arms = {fields::Side::Right};
   if (r.has("subject.arm")) {
     const std::string arm(trim(r.raw("subject.arm")));
-    if (arm == "right") c.subject.side = fields::Side::Right;
-    else if (arm == "left") c.subject.side = fields::Side::Left;
-    else return r.bad("subject.arm", "expected right or left");
+    if (arm == "right") c.arms = {fields::Side::Right};
+    else if (arm == "left") c.arms = {fields::Side::Left};
+    else if (arm == "both") c.arms = {fields::Side::Right, fields::Side::Left};
+    else return r.bad("subject.arm", "expected right, left or both");
+    if (arm == "both" && c.model != "upper_limb4")
+      return r.bad("subject.arm", "both arms need model upper_limb4");
   }
+  c.subject.side = c.arms.front();
   for (const char* key : {"subject.lower", "subject.upper"}) {
     if (!r.has(key)) continue;
     Result<std::vector<double>> v = parse_real_list(r.raw(key));
@@ -156,7 +222,8 @@ Result<BakeConfig> load_bake_config(const std::string& path) {
     if (kind == "point") c.csef.region.kind = fields::RegionKind::Point;
     else if (kind == "ball") c.csef.region.kind = fields::RegionKind::Ball;
     else if (kind == "box") c.csef.region.kind = fields::RegionKind::Box;
-    else return r.bad("task.region", "unknown region (expected point, ball or box)");
+    else if (kind == "assessor") c.assessor = AssessorConfig{}, c.region_from_assessor = true;
+    else return r.bad("task.region", "unknown region (expected point, ball, box or assessor)");
   } else if (!have_preset) {
     return r.missing("task.region", "point, ball or box, or task.preset = paper");
   }
@@ -170,7 +237,13 @@ Result<BakeConfig> load_bake_config(const std::string& path) {
     out = to_joints(*v);
     return std::nullopt;
   };
-  if (auto e = vector_key("task.q_opt", c.csef.region.center)) return *e;
+  if (r.has("task.q_opt") && std::string(trim(r.raw("task.q_opt"))) == "assessor") {
+    if (c.model != "upper_limb4")
+      return r.bad("task.q_opt", "q_opt from the assessor needs model upper_limb4");
+    c.q_opt_from_assessor = true;
+  } else if (auto e = vector_key("task.q_opt", c.csef.region.center)) {
+    return *e;
+  }
   if (auto e = vector_key("task.weights", c.csef.weights)) return *e;
   if (auto e = vector_key("task.box_lower", c.csef.region.lower)) return *e;
   if (auto e = vector_key("task.box_upper", c.csef.region.upper)) return *e;
@@ -193,8 +266,18 @@ Result<BakeConfig> load_bake_config(const std::string& path) {
   }
   if (kind == fields::RegionKind::Ball && !have_preset && !r.has("task.epsilon"))
     return r.missing("task.epsilon", "a ball region needs its radius");
-  if (kind != fields::RegionKind::Box && !have_preset && !r.has("task.q_opt"))
+  if (kind != fields::RegionKind::Box && !have_preset && !r.has("task.q_opt") && !c.assessor)
     return r.missing("task.q_opt", "a point or ball region needs its centre");
+  if (auto e = read_assessor(r, c)) return *e;
+  if (r.has("task.targets")) {
+    Result<std::vector<double>> t = parse_real_list(r.raw("task.targets"));
+    const std::size_t per = c.model == "planar2" ? 2 : 3;
+    if (!t) return r.bad("task.targets", t.error());
+    if (t->size() % per != 0)
+      return r.bad("task.targets", std::to_string(t->size()) + " numbers, need " +
+                                       std::to_string(per) + " per target point (m)");
+    c.targets = *t;
+  }
   if (kind == fields::RegionKind::Point) c.csef.region.epsilon = 0.0;
   read(r, "field.signed", c.csef.signed_inside, parse_bool, err);
   if (err) return *err;
@@ -218,6 +301,15 @@ Result<BakeConfig> load_bake_config(const std::string& path) {
   Result<fields::ModelInfo> m = model_info(c);
   if (!m) return make_error(path + ": " + m.error());
   return c;
+}
+
+fields::UpperLimb4 upper_limb(const BakeConfig& c, fields::Side side) {
+  fields::UpperLimb4 arm(c.subject.segments(), side);
+  fields::UpperLimb4::Joints lo = arm.info().lower.head<4>(), hi = arm.info().upper.head<4>();
+  if (c.subject.lower) lo = c.subject.lower->head<4>();
+  if (c.subject.upper) hi = c.subject.upper->head<4>();
+  arm.set_limits(lo, hi);
+  return arm;
 }
 
 Result<fields::ModelInfo> model_info(const BakeConfig& c) {

@@ -5,6 +5,7 @@
 #include "command_line.hpp"
 #include "csef/baker/bake_csef.hpp"
 #include "csef/cli/bake_config.hpp"
+#include "csef/cli/bake_job.hpp"
 #include "csef/cli/field_metadata.hpp"
 #include "csef/cli/parse.hpp"
 #include "csef/formats/hdf5_io.hpp"
@@ -48,23 +49,22 @@ int run_bake(const Args& args, std::ostream& out, std::ostream& err) {
                << "\n",
            kExitBadInput;
 
-  Result<fields::ModelInfo> model = model_info(config.value());
-  if (!model) return err << "csef bake: " << model.error() << "\n", kExitBadInput;
-  Result<baker::GridSpec> grid = baker::make_grid(model->lower, model->upper, config->points);
-  if (!grid) return err << "csef bake: " << config->path << ": " << grid.error() << "\n", kExitBadInput;
-  Result<baker::BakedField> baked = baker::bake_csef(config->csef, grid.value(), options);
-  if (!baked) return err << "csef bake: " << config->path << ": " << baked.error() << "\n", kExitBadInput;
-
-  const baker::BakeStats stats = baked->stats;
-  formats::FieldFile file = make_csef_file(config.value(), model.value(), std::move(baked.value()));
-  if (Result<void> w = formats::write_field(path, file); !w)
-    return err << "csef bake: " << w.error() << "\n", kExitBadInput;
-  out << "baked " << file.kind << " " << model->name << " (subject " << config->subject.name
-      << ", task " << config->task << "): " << stats.nodes << " nodes in " << std::fixed
-      << std::setprecision(3) << stats.seconds << " s on " << stats.threads << " thread(s), "
-      << std::setprecision(1) << 100.0 * static_cast<double>(stats.inside_nodes) /
-                                     static_cast<double>(stats.nodes)
-      << "% inside Omega -> " << path << "\n";
+  Result<std::vector<BakeProduct>> products = bake_job(config.value(), path, options);
+  if (!products) return err << "csef bake: " << products.error() << "\n", kExitBadInput;
+  // Every product is baked before the first is written, so a failed bake writes nothing;
+  // each write is atomic on its own.
+  for (BakeProduct& product : products.value()) {
+    if (Result<void> w = formats::write_field(product.path, product.file); !w)
+      return err << "csef bake: " << w.error() << "\n", kExitBadInput;
+    const baker::BakeStats& stats = product.stats;
+    out << "baked " << product.file.kind << " " << config->model
+        << (config->model == "upper_limb4" ? (product.side == fields::Side::Right ? " right" : " left") : "")
+        << " (subject " << config->subject.name << ", task " << config->task << "): " << stats.nodes
+        << " nodes in " << std::fixed << std::setprecision(3) << stats.seconds << " s on "
+        << stats.threads << " thread(s), " << std::setprecision(1)
+        << 100.0 * static_cast<double>(stats.inside_nodes) / static_cast<double>(stats.nodes)
+        << "% inside Omega -> " << product.path << "\n" << std::defaultfloat;
+  }
   return kExitOk;
 }
 

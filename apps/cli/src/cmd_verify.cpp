@@ -1,4 +1,5 @@
 // csef verify FILE: rebuild the analytic field from the file's metadata and compare.
+#include <algorithm>
 #include <iomanip>
 #include <ostream>
 
@@ -6,6 +7,7 @@
 #include "csef/cli/field_metadata.hpp"
 #include "csef/cli/parse.hpp"
 #include "csef/cli/verify.hpp"
+#include "csef/cli/verify_region.hpp"
 #include "csef/formats/hdf5_io.hpp"
 
 namespace csef::cli {
@@ -60,6 +62,25 @@ int run_verify(const Args& args, std::ostream& out, std::ostream& err) {
     return err << "csef verify: " << path << ": kind '" << file->kind
                << "' is not verified by this version (expected csef)\n",
            kExitBadInput;
+  if (Result<std::string> region = string_attribute(file.value(), "region");
+      region && region.value() == "assessor") {
+    RegionVerifyOptions ro;
+    ro.nodes = std::min<std::uint64_t>(options.samples, 2000);
+    ro.seed = options.seed;
+    ro.tolerance = options.tolerance;
+    Result<RegionVerifyReport> r = verify_assessor_field(file.value(), ro);
+    if (!r) return err << "csef verify: " << path << ": " << r.error() << "\n", kExitBadInput;
+    out << std::setprecision(4);
+    out << "verify " << path << " against a brute-force distance to the assessor's region\n"
+        << "  reference: the region re-sampled " << ro.refine << "x finer, " << r->boundary_points
+        << " boundary nodes, exhaustive search\n"
+        << "  " << r->nodes << " random nodes: value error max " << r->max_abs << " mean "
+        << r->mean_abs << " rad; " << r->inside_mismatch << " nodes inside Omega not zero\n"
+        << "  tolerance " << r->tolerance << " rad (default bound " << r->bound
+        << ": weighted cell diagonal + the reference's)\n"
+        << (r->passed ? "PASS" : "FAIL") << "\n";
+    return r->passed ? kExitOk : kExitCheckFailed;
+  }
   Result<fields::CsefDefinition> field = csef_from_file(file.value());
   if (!field) return err << "csef verify: " << path << ": " << field.error() << "\n", kExitBadInput;
   Result<runtime::AnyGrid> grid = formats::to_runtime_grid(file.value());

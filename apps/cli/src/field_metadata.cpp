@@ -1,5 +1,6 @@
 #include "csef/cli/field_metadata.hpp"
 
+#include <cmath>
 #include <ctime>
 
 namespace csef::cli {
@@ -26,8 +27,9 @@ std::string utc_now() {
   return buf;
 }
 
-formats::FieldFile make_csef_file(const BakeConfig& c, const fields::ModelInfo& model,
+formats::FieldFile make_csef_file(const BakeConfig& c, const BakeDescription& used,
                                   baker::BakedField baked) {
+  const fields::ModelInfo& model = used.model;
   formats::FieldFile f;
   f.kind = "csef";
   const int d = baked.grid.dim();
@@ -39,7 +41,7 @@ formats::FieldFile make_csef_file(const BakeConfig& c, const fields::ModelInfo& 
     f.gradient = formats::Layer{"gradient", "1", "gradient of f_e with respect to q", d,
                                 std::move(baked.gradients)};
   using formats::Attribute;
-  const fields::CsefDefinition& e = c.csef;
+  const fields::CsefDefinition& e = used.csef;
   auto& a = f.attributes;
   a.push_back({"field_definition", std::string("f_e(q) = min over q' in Omega of ||W (q - q')||")});
   a.push_back({"model", model.name});
@@ -54,13 +56,36 @@ formats::FieldFile make_csef_file(const BakeConfig& c, const fields::ModelInfo& 
     a.push_back({"subject_height_m", c.subject.height});
     a.push_back({"upper_arm_length_m", s.upper_arm});
     a.push_back({"forearm_length_m", s.forearm});
-    a.push_back({"arm", std::string(c.subject.side == fields::Side::Right ? "right" : "left")});
+    a.push_back({"arm", std::string(used.side == fields::Side::Right ? "right" : "left")});
   }
   a.push_back({"task", c.task});
-  a.push_back({"region", std::string(fields::to_string(e.region.kind))});
-  if (e.region.kind != fields::RegionKind::Box) a.push_back({"q_opt", to_std(e.region.center)});
-  if (e.region.kind == fields::RegionKind::Ball) a.push_back({"epsilon", e.region.epsilon});
-  if (e.region.kind == fields::RegionKind::Box) {
+  if (!c.targets.empty()) a.push_back({"task_targets_m", c.targets});
+  if (used.from_assessor) {
+    const fields::RulaOptions& o = c.assessor->rula;
+    a.push_back({"region", std::string("assessor")});
+    a.push_back({"assessor", c.assessor->name});
+    a.push_back({"assessor_definition",
+                 std::string("Omega = {q : RULA surrogate score(q) <= tau}, distance by an exact "
+                             "weighted distance transform with a sub-cell boundary")});
+    a.push_back({"tau", c.assessor->tau});
+    a.push_back({"rula_thresholds", std::vector<double>{o.abduction_threshold_deg,
+                                                        o.shoulder_half_width_m,
+                                                        o.side_threshold_m}});
+    a.push_back({"rula_inputs", std::vector<double>{
+        static_cast<double>(o.shoulder_raised), static_cast<double>(o.arm_supported),
+        static_cast<double>(o.wrist), static_cast<double>(o.wrist_twist),
+        static_cast<double>(o.muscle_use_a), static_cast<double>(o.force_a),
+        static_cast<double>(o.neck), static_cast<double>(o.trunk), static_cast<double>(o.legs),
+        static_cast<double>(o.muscle_use_b), static_cast<double>(o.force_b)}});
+  } else {
+    a.push_back({"region", std::string(fields::to_string(e.region.kind))});
+  }
+  if (c.q_opt_from_assessor) a.push_back({"q_opt_source", std::string("assessor")});
+  if (e.region.kind != fields::RegionKind::Box || used.from_assessor)
+    a.push_back({"q_opt", to_std(e.region.center)});
+  if (!used.from_assessor && e.region.kind == fields::RegionKind::Ball)
+    a.push_back({"epsilon", e.region.epsilon});
+  if (!used.from_assessor && e.region.kind == fields::RegionKind::Box) {
     a.push_back({"box_lower", to_std(e.region.lower)});
     a.push_back({"box_upper", to_std(e.region.upper)});
   }
@@ -91,6 +116,34 @@ Result<std::string> string_attribute(const formats::FieldFile& file, const std::
   if (!a) return make_error("attribute '" + name + "' is missing");
   if (const auto* v = std::get_if<std::string>(&a->value)) return *v;
   return make_error("attribute '" + name + "' is not a string");
+}
+
+Result<fields::RulaOptions> rula_options_from_file(const formats::FieldFile& file) {
+  Result<std::vector<double>> t = numbers_attribute(file, "rula_thresholds");
+  if (!t) return make_error(t.error());
+  Result<std::vector<double>> in = numbers_attribute(file, "rula_inputs");
+  if (!in) return make_error(in.error());
+  if (t->size() != 3 || in->size() != 11)
+    return make_error("attributes 'rula_thresholds'/'rula_inputs' need 3 and 11 entries");
+  fields::RulaOptions o;
+  o.abduction_threshold_deg = (*t)[0];
+  o.shoulder_half_width_m = (*t)[1];
+  o.side_threshold_m = (*t)[2];
+  const auto& v = *in;
+  o.shoulder_raised = v[0] != 0;
+  o.arm_supported = v[1] != 0;
+  auto i = [&](std::size_t k) { return static_cast<int>(std::lround(v[k])); };
+  o.wrist = i(2);
+  o.wrist_twist = i(3);
+  o.muscle_use_a = i(4);
+  o.force_a = i(5);
+  o.neck = i(6);
+  o.trunk = i(7);
+  o.legs = i(8);
+  o.muscle_use_b = i(9);
+  o.force_b = i(10);
+  if (Result<void> ok = fields::validate(o); !ok) return make_error("rula attributes: " + ok.error());
+  return o;
 }
 
 Result<fields::CsefDefinition> csef_from_file(const formats::FieldFile& file) {

@@ -9,6 +9,7 @@
 
 #include "csef/fields/csef.hpp"
 #include "csef/fields/model_info.hpp"
+#include "csef/fields/rula_options.hpp"
 #include "csef/fields/upper_limb.hpp"
 #include "csef/runtime/result.hpp"
 
@@ -26,6 +27,13 @@ struct SubjectConfig {
   fields::ArmSegments segments() const noexcept;
 };
 
+/// An ergonomic region from an assessor: Omega = {q : score(q) <= tau}.
+struct AssessorConfig {
+  std::string name = "rula";  ///< the only assessor so far: RULA's differentiable surrogate
+  double tau = 3.0;           ///< score threshold (RULA grand score units, 1..7)
+  fields::RulaOptions rula;   ///< the RULA inputs the 4-DoF model does not have
+};
+
 struct BakeConfig {
   std::string path;  ///< the config file as given
   std::string text;  ///< its full text, recorded in the baked file
@@ -34,6 +42,13 @@ struct BakeConfig {
   SubjectConfig subject;
   std::string task = "default";
   fields::CsefDefinition csef;
+  /// Set when task.region = assessor: csef.region is then unused and the field is the
+  /// distance transform of the assessor's region (csef.weights and signed_inside still apply).
+  std::optional<AssessorConfig> assessor;
+  bool region_from_assessor = false;  ///< task.region = assessor
+  bool q_opt_from_assessor = false;  ///< task.q_opt = assessor: the surrogate's minimum
+  std::vector<fields::Side> arms;    ///< one bake per arm (subject.arm = both: right, left)
+  std::vector<double> targets;       ///< task.targets: task-space points (m), 3 per point
   std::vector<int> points;      ///< per-axis node counts
   bool store_gradient = true;
   std::string output;           ///< output file path, "" if the config names none
@@ -43,7 +58,11 @@ struct BakeConfig {
 /// value: "configs/x.ini: task.epsilon = 'abc': 'abc' is not a number".
 Result<BakeConfig> load_bake_config(const std::string& path);
 
-/// The kinematic model description (joint names, limits) for a config's model and subject.
+/// The kinematic model description (joint names, limits) for a config's model and subject,
+/// for `side` (the subject's first arm by default).
 Result<fields::ModelInfo> model_info(const BakeConfig& config);
+
+/// The 4-DoF model of a config's subject for one arm, with the subject's joint limits.
+fields::UpperLimb4 upper_limb(const BakeConfig& config, fields::Side side);
 
 }  // namespace csef::cli

@@ -13,10 +13,21 @@ namespace csef::cli {
 /// Tool version written into every file.
 inline constexpr const char* kToolVersion = "0.1.0";
 
+/// What one bake of a config actually used (per arm; q_opt may come from the assessor).
+struct BakeDescription {
+  fields::ModelInfo model;
+  fields::Side side = fields::Side::Right;
+  fields::CsefDefinition csef;  ///< the region used (ignored for assessor regions but q_opt)
+  bool from_assessor = false;   ///< Omega = {surrogate <= tau}
+};
+
 /// Assembles the file image of a joint-space bake: axes named after the joints (rad),
 /// value (and gradient) layers, and the metadata attributes.
-formats::FieldFile make_csef_file(const BakeConfig& config, const fields::ModelInfo& model,
+formats::FieldFile make_csef_file(const BakeConfig& config, const BakeDescription& used,
                                   baker::BakedField baked);
+
+/// The RULA options recorded in a file (attributes rula_*), for verify and score.
+Result<fields::RulaOptions> rula_options_from_file(const formats::FieldFile& file);
 
 /// Rebuilds the analytic CSEF definition from a file's metadata (region, q_opt, epsilon,
 /// box corners, weights, signed). Errors name the missing or malformed attribute.
