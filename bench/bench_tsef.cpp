@@ -23,9 +23,10 @@ int main(int argc, char** argv) {
     std::printf("bench_tsef: %s\n", grid.error().c_str());
     return 0;
   }
-  std::printf("bench_tsef: upper_limb4 right, H = 1.75 m, %.3f m voxels, grid %d x %d x %d = %llu\n",
-              spacing, grid->axes[0].count, grid->axes[1].count, grid->axes[2].count,
-              static_cast<unsigned long long>(grid->node_count()));
+  std::printf(
+      "bench_tsef: upper_limb4 right, H = 1.75 m, %.3f m voxels, grid %d x %d x %d = %llu\n",
+      spacing, grid->axes[0].count, grid->axes[1].count, grid->axes[2].count,
+      static_cast<unsigned long long>(grid->node_count()));
   double t1 = 0.0;
   baker::TsefBake last;
   for (int threads = 1; threads <= max_threads; threads *= 2) {
@@ -39,12 +40,12 @@ int main(int argc, char** argv) {
     }
     const double s = b->stats.seconds;
     if (threads == 1) t1 = s;
-    std::printf("  threads %d: %.2f s, %.0f voxels/s, speedup %.2f, reachable %llu, "
-                "limit-active %llu, max |FK - p| %.2e m\n",
-                threads, s, static_cast<double>(b->stats.voxels) / s, t1 / s,
-                static_cast<unsigned long long>(b->stats.reachable_voxels),
-                static_cast<unsigned long long>(b->stats.limit_active_voxels),
-                b->stats.max_fk_error);
+    std::printf(
+        "  threads %d: %.2f s, %.0f voxels/s, speedup %.2f, reachable %llu, "
+        "limit-active %llu, max |FK - p| %.2e m\n",
+        threads, s, static_cast<double>(b->stats.voxels) / s, t1 / s,
+        static_cast<unsigned long long>(b->stats.reachable_voxels),
+        static_cast<unsigned long long>(b->stats.limit_active_voxels), b->stats.max_fk_error);
     last = std::move(b.value());
   }
   std::printf("  branch-count histogram:");
@@ -86,8 +87,9 @@ int main(int argc, char** argv) {
   }
   const double solve_ns =
       std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t).count() / n;
-  std::printf("  baked lookup (AnyGrid value + gradient): %.1f ns; online IK projection: %.1f us;"
-              " projection / lookup = %.0f  (checksum %.3g)\n",
-              lookup_ns, solve_ns * 1e-3, solve_ns / lookup_ns, sink);
+  std::printf(
+      "  baked lookup (AnyGrid value + gradient): %.1f ns; online IK projection: %.1f us;"
+      " projection / lookup = %.0f  (checksum %.3g)\n",
+      lookup_ns, solve_ns * 1e-3, solve_ns / lookup_ns, sink);
   return 0;
 }

@@ -50,7 +50,8 @@ Result<TsefBake> bake_tsef(const fields::TsefDefinition& def, const GridSpec& gr
                       " task space has " + std::to_string(td));
   for (int i = 0; i < grid.dim(); ++i)
     if (!grid.axes[static_cast<std::size_t>(i)].valid())
-      return make_error("grid axis " + std::to_string(i + 1) + ": needs finite min < max, count >= 2");
+      return make_error("grid axis " + std::to_string(i + 1) +
+                        ": needs finite min < max, count >= 2");
   const std::uint64_t need = estimate_tsef_bytes(grid, dof, td);
   if (need > options.max_memory)
     return make_error("grid: " + format_bytes(need) + " needed for " +

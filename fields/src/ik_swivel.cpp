@@ -111,7 +111,8 @@ double atan2_approx(double y, double x) noexcept {
   const double mx = std::max(ax, ay), mn = std::min(ax, ay);
   if (mx == 0.0) return 0.0;
   const double t = mn / mx, t2 = t * t;
-  double r = t * (0.9998660 + t2 * (-0.3302995 + t2 * (0.1801410 + t2 * (-0.0851330 + t2 * 0.0208351))));
+  double r =
+      t * (0.9998660 + t2 * (-0.3302995 + t2 * (0.1801410 + t2 * (-0.0851330 + t2 * 0.0208351))));
   if (ay > ax) r = 0.5 * kPi - r;
   if (x < 0.0) r = kPi - r;
   return y < 0.0 ? -r : r;
@@ -243,8 +244,10 @@ class ArcSolver {
         while (k + 1 < start + n_ && m[idx(k + 1)] <= 0.0) ++k;
         const int i1 = k;
         ++k;
-        const double begin = illinois_boundary([this](double x) { return margin_at(x); }, s_.phi_at(i0), s_.phi_at(i0 - 1), kEndTol);
-        const double end = illinois_boundary([this](double x) { return margin_at(x); }, s_.phi_at(i1), s_.phi_at(i1 + 1), kEndTol);
+        const double begin = illinois_boundary([this](double x) { return margin_at(x); },
+                                               s_.phi_at(i0), s_.phi_at(i0 - 1), kEndTol);
+        const double end = illinois_boundary([this](double x) { return margin_at(x); },
+                                             s_.phi_at(i1), s_.phi_at(i1 + 1), kEndTol);
         add_arc(begin, end, false, i0, i1);
       }
     }
@@ -258,10 +261,13 @@ class ArcSolver {
       // between samples, so only a margin below the neighbouring steps can hide an arc.
       const double reach = std::max(s_.dq[idx(i - 1)], s_.dq[idx(i)]);
       if (!(mi < 1.5 * reach + 1e-3)) continue;
-      const auto [phi, mv] = brent_minimize([this](double x) { return margin_at(x); }, s_.phi_at(i - 1), s_.phi_at(i + 1), 1e-12);
+      const auto [phi, mv] = brent_minimize([this](double x) { return margin_at(x); },
+                                            s_.phi_at(i - 1), s_.phi_at(i + 1), 1e-12);
       if (!(mv <= 0.0)) continue;
-      const double begin = illinois_boundary([this](double x) { return margin_at(x); }, phi, s_.phi_at(i - 1), kEndTol);
-      const double end = illinois_boundary([this](double x) { return margin_at(x); }, phi, s_.phi_at(i + 1), kEndTol);
+      const double begin = illinois_boundary([this](double x) { return margin_at(x); }, phi,
+                                             s_.phi_at(i - 1), kEndTol);
+      const double end = illinois_boundary([this](double x) { return margin_at(x); }, phi,
+                                           s_.phi_at(i + 1), kEndTol);
       add_arc(begin, end, false, 1, 0);  // no samples inside
     }
   }
@@ -417,8 +423,10 @@ void solve_swivel(const SwivelFamily& family, const SwivelSweep& sweep, const Cs
       mb[1] = family.margin(exact[1]);
     }
     const std::size_t k = static_cast<std::size_t>(s.n++);
-    if (k == 0) first = qs[0];
-    else s.dq[k - 1] = circular_step(last, qs[0]);
+    if (k == 0)
+      first = qs[0];
+    else
+      s.dq[k - 1] = circular_step(last, qs[0]);
     last = qs[0];
     s.phi[k] = phi;
     for (int b = 0; b < 2; ++b) {

@@ -68,8 +68,8 @@ std::string validate(const TsefDefinition& def) {
   const ModelInfo& info = def.info();
   if (std::string bad = validate(def.field); !bad.empty()) return "tsef field: " + bad;
   if (def.field.dim() != info.dof)
-    return "tsef field: " + std::to_string(def.field.dim()) + " joints but " + info.name +
-           " has " + std::to_string(info.dof);
+    return "tsef field: " + std::to_string(def.field.dim()) + " joints but " + info.name + " has " +
+           std::to_string(info.dof);
   if (def.p0.size() != info.task_dim || !def.p0.allFinite())
     return "p0: needs " + std::to_string(info.task_dim) + " finite entries (m), got " +
            std::to_string(def.p0.size());
@@ -101,7 +101,9 @@ void reach_box(const TsefDefinition& def, TaskVector& lower, TaskVector& upper) 
 }
 
 TsefSolver::TsefSolver(TsefDefinition def)
-    : def_(std::move(def)), error_(validate(def_)), sweep_(def_.swivel_samples, def_.swivel_joint_step) {}
+    : def_(std::move(def)),
+      error_(validate(def_)),
+      sweep_(def_.swivel_samples, def_.swivel_joint_step) {}
 
 TsefSample TsefSolver::not_ok(TsefStatus status) const noexcept {
   TsefSample s;
@@ -116,14 +118,16 @@ TsefSample TsefSolver::not_ok(TsefStatus status) const noexcept {
 }
 
 TsefSample TsefSolver::solve(const TaskVector& p) const noexcept {
-  if (!ok() || p.size() != def_.task_dim() || !p.allFinite()) return not_ok(TsefStatus::InvalidInput);
+  if (!ok() || p.size() != def_.task_dim() || !p.allFinite())
+    return not_ok(TsefStatus::InvalidInput);
   const TaskVector t = p - def_.p0;
   if (const auto* arm = std::get_if<PlanarArm2>(&def_.model))
     return solve_planar2(*arm, Eigen::Vector2d(t[0], t[1]));
   return solve_upper_limb(std::get<UpperLimb4>(def_.model), Eigen::Vector3d(t[0], t[1], t[2]));
 }
 
-TsefSample TsefSolver::solve_planar2(const PlanarArm2& arm, const Eigen::Vector2d& t) const noexcept {
+TsefSample TsefSolver::solve_planar2(const PlanarArm2& arm,
+                                     const Eigen::Vector2d& t) const noexcept {
   const Planar2Branches br = ik_planar2(arm, t);
   const ModelInfo& info = arm.info();
   // Per elbow branch, the representation q + 2 pi k inside the limits with the lowest f_e
@@ -181,7 +185,8 @@ SwivelSolution TsefSolver::arcs(const TaskVector& p) const noexcept {
   return sol;
 }
 
-TsefSample TsefSolver::solve_upper_limb(const UpperLimb4& arm, const Eigen::Vector3d& t) const noexcept {
+TsefSample TsefSolver::solve_upper_limb(const UpperLimb4& arm,
+                                        const Eigen::Vector3d& t) const noexcept {
   const SwivelFamily fam(arm, t);  // exits at once outside the reachable shell
   if (!fam.reachable()) return not_ok(TsefStatus::Unreachable);
   SwivelSolution sol;
@@ -189,7 +194,8 @@ TsefSample TsefSolver::solve_upper_limb(const UpperLimb4& arm, const Eigen::Vect
   if (!sol.reachable) return not_ok(TsefStatus::Unreachable);
   int w = 0;
   for (int i = 1; i < sol.count; ++i)
-    if (sol.arcs[static_cast<std::size_t>(i)].value < sol.arcs[static_cast<std::size_t>(w)].value) w = i;
+    if (sol.arcs[static_cast<std::size_t>(i)].value < sol.arcs[static_cast<std::size_t>(w)].value)
+      w = i;
   double runner = kInf;
   for (int i = 0; i < sol.count; ++i)
     if (i != w) runner = std::min(runner, sol.arcs[static_cast<std::size_t>(i)].value);

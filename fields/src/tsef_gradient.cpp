@@ -12,8 +12,8 @@ TaskVector tsef_gradient(const TaskJacobian& jacobian, const JointVector& grad_q
     j.col(frozen_joint).setZero();  // same as dropping it: no motion through that joint
     g[frozen_joint] = 0.0;
   }
-  using Square = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor,
-                               kMaxTaskDim, kMaxTaskDim>;
+  using Square = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, kMaxTaskDim,
+                               kMaxTaskDim>;
   Square a = j * j.transpose();
   a.diagonal().array() += lambda * lambda;
   // (J#_lambda)^T grad f_e = (J J^T + lambda^2 I)^-1 J grad f_e; a is symmetric and, for

@@ -40,8 +40,8 @@ baker::GridSpec box(std::vector<double> lo, std::vector<double> hi, std::vector<
 }  // namespace
 
 TEST_CASE("bake tsef: 1 and 2 threads give bit-identical layers (both models)") {
-  for (const auto& def : {fields::paper_upper_limb4_tsef(fields::Side::Left),
-                          fields::paper_planar2_tsef()}) {
+  for (const auto& def :
+       {fields::paper_upper_limb4_tsef(fields::Side::Left), fields::paper_planar2_tsef()}) {
     const double spacing = def.task_dim() == 3 ? 0.08 : 0.05;
     auto g = baker::default_tsef_grid(def, spacing);
     REQUIRE(g.ok());
@@ -87,7 +87,8 @@ TEST_CASE("bake tsef: layers equal the solver, with the penalty and fill convent
     REQUIRE(b->branch_count[i] == s.branch_count);
     REQUIRE(b->runner_up[i] == static_cast<float>(s.runner_up));
     for (int k = 0; k < 4; ++k) REQUIRE(b->q_star[4 * i + k] == static_cast<float>(s.q_star[k]));
-    for (int k = 0; k < 3; ++k) REQUIRE(b->gradient[3 * i + k] == static_cast<float>(s.gradient[k]));
+    for (int k = 0; k < 3; ++k)
+      REQUIRE(b->gradient[3 * i + k] == static_cast<float>(s.gradient[k]));
     if (!s.reachable()) {
       REQUIRE(b->value[i] == 1000.0f);
       REQUIRE(b->runner_up[i] == 1000.0f);
@@ -119,9 +120,7 @@ TEST_CASE("bake tsef: the runtime gradient of the value layer matches the analyt
   const fields::TsefSolver solver(def);
   std::mt19937_64 rng(41);
   const int nx = g.axes[0].count, ny = g.axes[1].count, nz = g.axes[2].count;
-  auto at = [&](int x, int y, int z) {
-    return (static_cast<std::uint64_t>(x) * ny + y) * nz + z;
-  };
+  auto at = [&](int x, int y, int z) { return (static_cast<std::uint64_t>(x) * ny + y) * nz + z; };
   int checked = 0, tried = 0;
   double worst = 0.0;
   while (checked < 150 && tried < 20000) {
@@ -138,7 +137,8 @@ TEST_CASE("bake tsef: the runtime gradient of the value layer matches the analyt
     double q[3];
     for (int a = 0; a < 3; ++a) {
       const int idx = a == 0 ? x : (a == 1 ? y : z);
-      q[a] = g.axes[static_cast<std::size_t>(a)].node(idx) + 0.5 * g.axes[static_cast<std::size_t>(a)].spacing();
+      q[a] = g.axes[static_cast<std::size_t>(a)].node(idx) +
+             0.5 * g.axes[static_cast<std::size_t>(a)].spacing();
     }
     fields::TaskVector p(3);
     p << q[0], q[1], q[2];

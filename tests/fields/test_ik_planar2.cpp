@@ -134,7 +134,8 @@ TEST_CASE("ik planar2: both branches reach the target") {
     bool found = false;
     for (int b = 0; b < br.count; ++b) {
       CHECK((arm.fk(br.q[b]) - t).norm() < 1e-12);
-      found |= std::abs(wrap_pi(br.q[b][0] - q[0])) < 1e-7 && std::abs(wrap_pi(br.q[b][1] - q[1])) < 1e-7;
+      found |= std::abs(wrap_pi(br.q[b][0] - q[0])) < 1e-7 &&
+               std::abs(wrap_pi(br.q[b][1] - q[1])) < 1e-7;
     }
     CHECK(found);
   }

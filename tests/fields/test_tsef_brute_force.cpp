@@ -115,7 +115,8 @@ TEST_CASE("tsef upper limb: the global minimum matches an independent brute forc
     for (int k = 0; k < 25; ++k) {
       Joints q0;
       for (int i = 0; i < 4; ++i)
-        q0[i] = std::uniform_real_distribution<double>(arm.info().lower[i], arm.info().upper[i])(rng);
+        q0[i] =
+            std::uniform_real_distribution<double>(arm.info().lower[i], arm.info().upper[i])(rng);
       const Eigen::Vector3d t = arm.fk(q0);
       TaskVector p(3);
       p << t.x(), t.y(), t.z();

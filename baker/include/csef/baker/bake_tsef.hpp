@@ -27,9 +27,9 @@ struct TsefBakeStats {
   std::uint64_t reachable_voxels = 0;
   std::uint64_t limit_active_voxels = 0;  ///< reachable voxels whose q* has a joint at a limit
   std::array<std::uint64_t, kBranchHistogramBins> branch_histogram{};  ///< voxels per count
-  double max_fk_error = 0.0;              ///< max |FK(q*) - (p - p0)| over reachable voxels (m)
+  double max_fk_error = 0.0;  ///< max |FK(q*) - (p - p0)| over reachable voxels (m)
   int threads = 1;
-  double seconds = 0.0;                   ///< wall time of the sampling loop
+  double seconds = 0.0;  ///< wall time of the sampling loop
 };
 
 /// The baked TSEF. Node i of `grid` is the task-space point p_i (m, the same frame as p0).
@@ -39,13 +39,13 @@ struct TsefBake {
   int dof = 0;                        ///< joints per voxel in q_star
   int task_dim = 0;                   ///< gradient entries per voxel
 
-  std::vector<float> value;        ///< F_e (weighted rad); definition.penalty when unreachable
-  std::vector<float> q_star;       ///< dof per voxel (rad); definition.q_fill when unreachable
+  std::vector<float> value;   ///< F_e (weighted rad); definition.penalty when unreachable
+  std::vector<float> q_star;  ///< dof per voxel (rad); definition.q_fill when unreachable
   std::vector<std::uint8_t> branch_count;  ///< distinct feasible branches/arcs (0 unreachable)
-  std::vector<float> runner_up;    ///< best value on the second branch/arc; penalty if < 2
+  std::vector<float> runner_up;            ///< best value on the second branch/arc; penalty if < 2
   std::vector<std::uint8_t> reachable;     ///< 1 reachable, 0 not
   std::vector<std::uint8_t> best_branch;   ///< branch id of q* (fields::TsefSample), 255 if none
-  std::vector<float> gradient;     ///< task_dim per voxel (weighted rad per m); 0 unreachable
+  std::vector<float> gradient;  ///< task_dim per voxel (weighted rad per m); 0 unreachable
   TsefBakeStats stats;
 };
 

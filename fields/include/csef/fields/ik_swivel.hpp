@@ -113,7 +113,7 @@ struct SwivelArc {
   double phi = 0.0;          ///< swivel angle of the minimum (rad)
   double value = 0.0;        ///< min of f_e on the arc (0 when no cost was given)
   UpperLimb4::Joints q = UpperLimb4::Joints::Zero();  ///< minimiser on the arc (rad)
-  int active_joint = -1;     ///< shoulder joint at its limit at the minimiser (arc end), or -1
+  int active_joint = -1;  ///< shoulder joint at its limit at the minimiser (arc end), or -1
 };
 
 struct SwivelSolution {
@@ -131,7 +131,7 @@ struct SwivelSolution {
 /// every local minimum of the sampled f_e (and the best sample) is refined by Brent's
 /// method on its bracket of neighbouring samples, and both arc ends (joint limit active)
 /// are candidates. Deterministic, allocation-free, noexcept.
-void solve_swivel(const SwivelFamily& family, const SwivelSweep& sweep,
-                  const CsefDefinition* cost, SwivelSolution& out) noexcept;
+void solve_swivel(const SwivelFamily& family, const SwivelSweep& sweep, const CsefDefinition* cost,
+                  SwivelSolution& out) noexcept;
 
 }  // namespace csef::fields

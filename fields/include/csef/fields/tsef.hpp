@@ -23,16 +23,16 @@ namespace csef::fields {
 using ArmModel = std::variant<PlanarArm2, UpperLimb4>;
 
 inline constexpr double kDefaultTsefPenalty = 1000.0;  ///< weighted rad
-inline constexpr int kDefaultSwivelSamples = 32;       ///< from the convergence check (docs/tsef.md)
+inline constexpr int kDefaultSwivelSamples = 32;  ///< from the convergence check (docs/tsef.md)
 
 struct TsefDefinition {
   ArmModel model;
-  CsefDefinition field;       ///< f_e over the model's joints
-  TaskVector p0;              ///< shoulder origin in the task frame (m), task_dim entries
+  CsefDefinition field;  ///< f_e over the model's joints
+  TaskVector p0;         ///< shoulder origin in the task frame (m), task_dim entries
   double penalty = kDefaultTsefPenalty;  ///< F_e of unreachable points (weighted rad)
-  double q_fill = 0.0;        ///< q* entries of unreachable points (rad); files allow no NaN
-  double damping = kDefaultTsefDamping;  ///< lambda of J#_lambda (m), >= 0
-  int swivel_samples = kDefaultSwivelSamples;  ///< upper limb sweep density, 16..1024
+  double q_fill = 0.0;  ///< q* entries of unreachable points (rad); files allow no NaN
+  double damping = kDefaultTsefDamping;                ///< lambda of J#_lambda (m), >= 0
+  int swivel_samples = kDefaultSwivelSamples;          ///< upper limb sweep density, 16..1024
   double swivel_joint_step = kDefaultSwivelJointStep;  ///< sweep resolution in q (rad), 0.01..1
 
   const ModelInfo& info() const noexcept;
@@ -42,17 +42,18 @@ struct TsefDefinition {
 
 /// Checks a definition: a valid CSEF with the model's dof, p0 with task_dim finite entries,
 /// positive segment lengths, finite penalty above max f_e over Omega_0, damping >= 0,
-/// swivel_samples in 16..1024, swivel_joint_step in [0.01, 1]; upper limb: shoulder limits spanning at most 2 pi and elbow
-/// limits within [-pi/2, pi/2] (so q4 is unique). Empty when valid, else one line.
+/// swivel_samples in 16..1024, swivel_joint_step in [0.01, 1]; upper limb: shoulder limits spanning
+/// at most 2 pi and elbow limits within [-pi/2, pi/2] (so q4 is unique). Empty when valid, else one
+/// line.
 std::string validate(const TsefDefinition& def);
 
 /// The axis-aligned box (m, task frame) holding every reachable point: p0 +- max reach.
 void reach_box(const TsefDefinition& def, TaskVector& lower, TaskVector& upper);
 
 enum class TsefStatus {
-  Ok = 0,           ///< reachable: every field is meaningful
-  Unreachable = 1,  ///< no configuration within the limits reaches p: value = penalty
-  InvalidInput = 2, ///< invalid definition, wrong task dimension or non-finite p: as Unreachable
+  Ok = 0,            ///< reachable: every field is meaningful
+  Unreachable = 1,   ///< no configuration within the limits reaches p: value = penalty
+  InvalidInput = 2,  ///< invalid definition, wrong task dimension or non-finite p: as Unreachable
 };
 
 /// Everything the TSEF knows at one task-space point.
