@@ -13,6 +13,7 @@ add_library(csef_cli STATIC
   cli/src/cmd_query.cpp
   cli/src/cmd_verify.cpp
   cli/src/cmd_slice.cpp
+  cli/src/cmd_score.cpp
   cli/src/png_image.cpp
   cli/src/run_main.cpp)
 target_include_directories(csef_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli/include)

@@ -1,5 +1,6 @@
 #include "csef/cli/bake_config.hpp"
 
+#include <cmath>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -100,6 +101,11 @@ std::optional<Error> read_assessor(const Reader& r, BakeConfig& c) {
   auto score = [](const std::string& s) -> Result<double> {
     Result<double> v = parse_real(s);
     if (v && !(v.value() >= 1.0 && v.value() <= 7.0)) return make_error("must be in [1, 7]");
+    // The surrogate equals the discrete score on its plateaus, so at a whole tau the set
+    // {score <= tau} has flat pieces of boundary that no sampling can locate.
+    if (v && v.value() == std::round(v.value()))
+      return make_error("must not be a whole number: the RULA surrogate is flat at whole scores, "
+                        "so the region's boundary would be undefined (use e.g. 2.5)");
     return v;
   };
   read(r, "task.tau", a.tau, score, err);

@@ -15,6 +15,7 @@ constexpr const char* kUsage =
     "  query FILE         look up points (one per line, comma-separated) with gradients\n"
     "  verify FILE        compare a baked file with the analytic field it was made from\n"
     "  slice FILE         a 2-D slice of a baked field as PNG and CSV\n"
+    "  score --q a,b,c,d  RULA score, its parts and the surrogate of one posture\n"
     "\n"
     "'csef <command> --help' describes a command's options.\n";
 }  // namespace
@@ -41,6 +42,7 @@ int run_main(int argc, const char* const* argv, std::istream& in, std::ostream& 
     if (command == "query") return run_query(args, in, out, err);
     if (command == "verify") return run_verify(args, out, err);
     if (command == "slice") return run_slice(args, out, err);
+    if (command == "score") return run_score(args, out, err);
   } catch (const std::exception& e) {
     // Libraries return errors; this is the last line of defence, never the plan.
     err << "csef " << command << ": internal error: " << e.what() << "\n";
