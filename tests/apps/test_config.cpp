@@ -70,8 +70,8 @@ TEST_CASE("config: every bad input names the key and the value") {
   CHECK(config_error("[task]\nregion = ball\n") == "missing field.model (planar2 or upper_limb4)");
   bad = kGood;
   bad.replace(bad.find("region = ball"), 13, "region = blob");
-  CHECK(config_error(bad) == "task.region = 'blob': unknown region (expected point, ball or box)");
-  CHECK(config_error(kGood + "[subject]\narm = middle\n") == "subject.arm = 'middle': expected right or left");
+  CHECK(config_error(bad) == "task.region = 'blob': unknown region (expected point, ball, box or assessor)");
+  CHECK(config_error(kGood + "[subject]\narm = middle\n") == "subject.arm = 'middle': expected right, left or both");
   CHECK(config_error(kGood + "[subject]\nlower = 0, 0\nupper = 1, -1\n") ==
         "subject joint limits: joint 2 needs lower < upper");
   CHECK(config_error(kGood + "[field]\nsigned = perhaps\n") == "field.signed = 'perhaps': 'perhaps' is not true or false");
