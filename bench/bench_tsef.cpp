@@ -1,6 +1,7 @@
 // bench_tsef: bakes the default 4-DoF TSEF (right arm of a 1.75 m subject, 1 cm voxels over
 // the reach box) with 1 and 2 threads, and compares one baked lookup (runtime::AnyGrid)
-// with one online ergonomic IK projection (fields::TsefSolver::solve) of the same points.
+// with one online ergonomic IK projection (fields::TsefSolver::solve) of the same points
+// (20000 points uniform in the reach ball).
 // Prints; never fails. Usage: bench_tsef [spacing_m] [threads_max]
 #include <chrono>
 #include <cstdio>
@@ -61,10 +62,16 @@ int main(int argc, char** argv) {
   }
   const fields::TsefSolver solver(def);
   std::mt19937_64 rng(7);
-  std::uniform_real_distribution<double> u(-0.6, 0.6);
+  // Uniform in the reach ball |p| < 0.6755 m (outside it the projection exits at once, so
+  // box points would flatter it); about 3/4 of these points are reachable.
+  std::uniform_real_distribution<double> u(-0.6755, 0.6755);
   const int n = 20000;
-  std::vector<double> pts(3 * static_cast<std::size_t>(n));
-  for (auto& x : pts) x = u(rng);
+  std::vector<double> pts;
+  while (pts.size() < 3 * static_cast<std::size_t>(n)) {
+    const double x = u(rng), y = u(rng), z = u(rng);
+    if (x * x + y * y + z * z >= 0.6755 * 0.6755) continue;
+    pts.insert(pts.end(), {x, y, z});
+  }
   double sink = 0.0;
   auto t = std::chrono::steady_clock::now();
   for (int rep = 0; rep < 50; ++rep) {

@@ -234,7 +234,7 @@ class ArcSolver {
     }
     if (feasible > 0) {
       int start = 0;  // a feasible sample whose predecessor is infeasible
-      while (!(m[idx(start)] <= 0.0 && m[idx(start - 1)] > 0.0)) ++start;
+      while (start < n_ && !(m[idx(start)] <= 0.0 && m[idx(start - 1)] > 0.0)) ++start;
       for (int k = start; k < start + n_;) {
         if (!(m[idx(k)] <= 0.0)) {
           ++k;
