@@ -22,4 +22,12 @@ inline std::string octo_fmt(float v) {
   return ec == std::errc() ? std::string(buf, end) : std::string("?");
 }
 
+/// 6 significant digits, for derived quantities in messages (limits, offsets) where the
+/// shortest exact text would show rounding noise such as 0.009999999999990905.
+inline std::string octo_fmt6(double v) {
+  char buf[32];
+  const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 6);
+  return ec == std::errc() ? std::string(buf, end) : std::string("?");
+}
+
 }  // namespace csef::formats::detail

@@ -48,7 +48,7 @@ Result<VoxelBox> voxel_box(const std::vector<AxisInfo>& axes) {
     const double h = ax.spacing();
     if (!(std::fabs(h - r) <= tol)) {
       return make_error(axis_label(info) + ": spacing " + octo_fmt(h) + " differs from the " +
-                        axis_label(axes[0]) + " spacing " + octo_fmt(r) +
+                        axis_label(axes[0]) + " spacing " + octo_fmt6(r) +
                         " (OctoMap voxels are cubes: x, y and z need one spacing, within 1e-6 of it)");
     }
     // Range first, so that the integer conversions below cannot overflow.
@@ -58,22 +58,22 @@ Result<VoxelBox> voxel_box(const std::vector<AxisInfo>& axes) {
       return make_error(axis_label(info) + ": nodes from " + octo_fmt(ax.min) + " to " +
                         octo_fmt(ax.max) + " leave OctoMap's 16-bit key range (voxel index k in [" +
                         std::to_string(kOctreeMinK) + ", " + std::to_string(kOctreeMaxK) +
-                        "], i.e. coordinates in [" + octo_fmt(kOctreeMinK * r) + ", " +
-                        octo_fmt((kOctreeMaxK + 1.0) * r) + ") at r = " + octo_fmt(r) + ")");
+                        "], i.e. coordinates in [" + octo_fmt6(kOctreeMinK * r) + ", " +
+                        octo_fmt6((kOctreeMaxK + 1.0) * r) + ") at r = " + octo_fmt6(r) + ")");
     }
     const Centre first = nearest_centre(ax.min, r);
     if (!(std::fabs(first.offset) <= tol)) {
       return make_error(axis_label(info) + ": node 0 at " + octo_fmt(ax.min) +
-                        " is not an OctoMap voxel centre (k + 0.5) * " + octo_fmt(r) + " (off by " +
-                        octo_fmt(first.offset) + "; the tolerance is 1e-6 of the spacing)");
+                        " is not an OctoMap voxel centre (k + 0.5) * " + octo_fmt6(r) + " (off by " +
+                        octo_fmt6(first.offset) + "; the tolerance is 1e-6 of the spacing)");
     }
     // The last node catches spacings that agree within the tolerance but drift over the axis.
     const Centre last = nearest_centre(ax.max, r);
     if (!(std::fabs(last.offset) <= tol) || last.k - first.k != ax.count - 1.0) {
       return make_error(axis_label(info) + ": node " + std::to_string(ax.count - 1) + " at " +
                         octo_fmt(ax.max) + " is not the voxel centre " +
-                        octo_fmt((first.k + ax.count - 1 + 0.5) * r) +
-                        " (the spacing drifts from " + octo_fmt(r) + ")");
+                        octo_fmt6((first.k + ax.count - 1 + 0.5) * r) +
+                        " (the spacing drifts from " + octo_fmt6(r) + ")");
     }
     if (first.k < kOctreeMinK || last.k > kOctreeMaxK) {  // rounding at the range ends
       return make_error(axis_label(info) + ": voxel index k from " + octo_fmt(first.k) + " to " +
