@@ -200,7 +200,8 @@ Result<OtFile> load_ot_file(const std::string& path) {
   const fs::file_status st = fs::status(path, ec);
   if (st.type() == fs::file_type::not_found) return make_error(path + ": no such file");
   if (ec) return make_error(path + ": cannot access: " + ec.message());
-  if (st.type() == fs::file_type::directory) return make_error(path + ": is a directory, not a file");
+  if (st.type() == fs::file_type::directory)
+    return make_error(path + ": is a directory, not a file");
 
   auto bytes = read_all(path);
   if (!bytes) return make_error(path + ": " + bytes.error());
@@ -215,8 +216,8 @@ Result<OtFile> load_ot_file(const std::string& path) {
                       "no node payload");
   }
   if (!starts_with(b, 0, kOtFirstLine)) {
-    return make_error(path + ": not an OctoMap .ot file (the first line is not '" +
-                      kOtFirstLine + "')");
+    return make_error(path + ": not an OctoMap .ot file (the first line is not '" + kOtFirstLine +
+                      "')");
   }
   std::size_t pos = b.find('\n');
   bool have_res = false;
@@ -272,8 +273,8 @@ Result<OtFile> load_ot_file(const std::string& path) {
 }
 
 std::size_t ot_node_size(const std::string& tree_type) {
-  if (tree_type == "OcTree") return 4;        // float log-odds
-  if (tree_type == "ColorOcTree") return 7;   // float log-odds, uint8 r, g, b
+  if (tree_type == "OcTree") return 4;         // float log-odds
+  if (tree_type == "ColorOcTree") return 7;    // float log-odds, uint8 r, g, b
   if (tree_type == kErgoOcTreeType) return 8;  // float log-odds, float F_e
   return 0;
 }

@@ -63,8 +63,8 @@ std::size_t ot_node_size(const std::string& tree_type);
 struct OtScan {
   std::uint64_t nodes = 0;
   std::uint64_t leaves = 0;
-  std::uint64_t voxels = 0;       ///< finest-level voxels covered by the leaves
-  bool has_ergo_range = false;    ///< ErgoOcTree only: range of the leaves' F_e
+  std::uint64_t voxels = 0;     ///< finest-level voxels covered by the leaves
+  bool has_ergo_range = false;  ///< ErgoOcTree only: range of the leaves' F_e
   float ergo_min = 0.0f;
   float ergo_max = 0.0f;
 };

@@ -140,10 +140,10 @@ Result<FieldFile> read_ergo_octree(const std::string& path, float penalty,
       const int side = 1 << (depth_max - static_cast<int>(it.getDepth()));
       for (int x = k[0]; x < k[0] + side; ++x) {
         for (int y = k[1]; y < k[1] + side; ++y) {
-          const std::size_t row =
-              (static_cast<std::size_t>(x - box.lo[0]) * n[1] +
-               static_cast<std::size_t>(y - box.lo[1])) * n[2] +
-              static_cast<std::size_t>(k[2] - box.lo[2]);
+          const std::size_t row = (static_cast<std::size_t>(x - box.lo[0]) * n[1] +
+                                   static_cast<std::size_t>(y - box.lo[1])) *
+                                      n[2] +
+                                  static_cast<std::size_t>(k[2] - box.lo[2]);
           for (int z = 0; z < side; ++z) {
             out.value.data[row + static_cast<std::size_t>(z)] = v;
             reach.data[row + static_cast<std::size_t>(z)] = 1.0f;

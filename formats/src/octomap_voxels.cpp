@@ -47,9 +47,10 @@ Result<VoxelBox> voxel_box(const std::vector<AxisInfo>& axes) {
     const runtime::Axis& ax = info.axis;
     const double h = ax.spacing();
     if (!(std::fabs(h - r) <= tol)) {
-      return make_error(axis_label(info) + ": spacing " + octo_fmt(h) + " differs from the " +
-                        axis_label(axes[0]) + " spacing " + octo_fmt6(r) +
-                        " (OctoMap voxels are cubes: x, y and z need one spacing, within 1e-6 of it)");
+      return make_error(
+          axis_label(info) + ": spacing " + octo_fmt(h) + " differs from the " +
+          axis_label(axes[0]) + " spacing " + octo_fmt6(r) +
+          " (OctoMap voxels are cubes: x, y and z need one spacing, within 1e-6 of it)");
     }
     // Range first, so that the integer conversions below cannot overflow.
     const double k_lo = std::floor(ax.min / r);
@@ -64,8 +65,9 @@ Result<VoxelBox> voxel_box(const std::vector<AxisInfo>& axes) {
     const Centre first = nearest_centre(ax.min, r);
     if (!(std::fabs(first.offset) <= tol)) {
       return make_error(axis_label(info) + ": node 0 at " + octo_fmt(ax.min) +
-                        " is not an OctoMap voxel centre (k + 0.5) * " + octo_fmt6(r) + " (off by " +
-                        octo_fmt6(first.offset) + "; the tolerance is 1e-6 of the spacing)");
+                        " is not an OctoMap voxel centre (k + 0.5) * " + octo_fmt6(r) +
+                        " (off by " + octo_fmt6(first.offset) +
+                        "; the tolerance is 1e-6 of the spacing)");
     }
     // The last node catches spacings that agree within the tolerance but drift over the axis.
     const Centre last = nearest_centre(ax.max, r);
@@ -105,8 +107,9 @@ Result<TsefVoxels> check_tsef_for_octree(const FieldFile& tsef, const OctreeOpti
     if (l.name == kReachableLayer) reach = &l;
   }
   if (reach == nullptr) {
-    return make_error(std::string("extra layer '") + kReachableLayer +
-                      "' is missing (1 = reachable, 0 = not; only reachable voxels enter the tree)");
+    return make_error(
+        std::string("extra layer '") + kReachableLayer +
+        "' is missing (1 = reachable, 0 = not; only reachable voxels enter the tree)");
   }
   if (reach->components != 1) {
     return make_error(std::string("layer '") + kReachableLayer + "' has " +

@@ -24,9 +24,9 @@ inline constexpr double kAlignmentTolerance = 1e-6;
 /// The voxel box a 3-D grid occupies: node i of axis a is the voxel with
 /// key = first_key[a] + i, centre (first_key[a] + i - 32768 + 0.5) * resolution.
 struct VoxelBox {
-  double resolution = 0.0;                 ///< r (m), the common node spacing
+  double resolution = 0.0;                   ///< r (m), the common node spacing
   std::array<std::uint16_t, 3> first_key{};  ///< OctoMap key of node 0, per axis
-  std::array<int, 3> count{};              ///< nodes per axis
+  std::array<int, 3> count{};                ///< nodes per axis
 };
 
 /// A validated TSEF ready to become voxels.

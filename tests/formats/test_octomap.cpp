@@ -41,15 +41,16 @@ int voxel_index(double c, double r) { return static_cast<int>(std::lround(c / r 
 
 }  // namespace
 
-TEST_CASE("ErgoOcTree: AbstractOcTree::read returns the registered type",
-          "[formats][octomap]") {
+TEST_CASE("ErgoOcTree: AbstractOcTree::read returns the registered type", "[formats][octomap]") {
   TempDir dir;
   const TsefGrid g;
   const FieldFile f = test::sample_tsef(g);
   const std::string path = dir.file("tsef.ot");
   REQUIRE(write_ergo_octree(path, f).ok());
 
-  ensure_ergo_octree_registered();  // idempotent; registration also ran at load time
+  // No ensure_ergo_octree_registered() here: the static initializer of csef_formats must
+  // have registered the type when the library was loaded (CTest runs this case alone in
+  // its own process, so no earlier read_ergo_octree call can have done it).
   auto tree = octomap_read(path);
   REQUIRE(tree != nullptr);
   CHECK(tree->getTreeType() == kErgoOcTreeType);
@@ -78,6 +79,12 @@ TEST_CASE("ErgoOcTree: AbstractOcTree::read returns the registered type",
     }
   }
   CHECK(checked > 1000);
+
+  // Registering again is harmless (no second prototype, the factory still works).
+  ensure_ergo_octree_registered();
+  ensure_ergo_octree_registered();
+  auto again = octomap_read(path);
+  CHECK(dynamic_cast<ErgoOcTree*>(again.get()) != nullptr);
 }
 
 TEST_CASE("ErgoOcTree: round trip reproduces values within the quantum and the mask exactly",
@@ -273,8 +280,8 @@ TEST_CASE("ColorOcTree: stock type, documented colours, occupancy only where rea
         REQUIRE(node != nullptr);
         CHECK(color->isNodeOccupied(node));
         ++occupied;
-        const auto rgb = ergo_color(quantize_ergo_value(f.value.data[idx], kDefaultErgoQuantum),
-                                    lo, hi);
+        const auto rgb =
+            ergo_color(quantize_ergo_value(f.value.data[idx], kDefaultErgoQuantum), lo, hi);
         CHECK(node->getColor() == Color(rgb[0], rgb[1], rgb[2]));
         if (idx == lo_idx) CHECK(node->getColor() == Color(68, 1, 84));     // viridis(0)
         if (idx == hi_idx) CHECK(node->getColor() == Color(253, 231, 37));  // viridis(1)
@@ -304,11 +311,11 @@ TEST_CASE("ergo_color: the documented viridis anchors", "[formats][octomap]") {
   CHECK(ergo_color(0.5, 0.0, 1.0) == Rgb{33, 145, 140});
   CHECK(ergo_color(1.0, 0.0, 1.0) == Rgb{253, 231, 37});
   CHECK(ergo_color(2.0, 1.0, 3.0) == Rgb{33, 145, 140});
-  CHECK(ergo_color(0.05, 0.0, 1.0) == Rgb{70, 19, 101});  // halfway 0 -> 0.1, rounded
+  CHECK(ergo_color(0.05, 0.0, 1.0) == Rgb{70, 19, 101});   // halfway 0 -> 0.1, rounded
   CHECK(ergo_color(0.95, 0.0, 1.0) == Rgb{221, 227, 38});  // halfway 0.9 -> 1 (37.5 -> 38)
   CHECK(ergo_color(-5.0, 0.0, 1.0) == Rgb{68, 1, 84});     // clamped
   CHECK(ergo_color(5.0, 0.0, 1.0) == Rgb{253, 231, 37});
-  CHECK(ergo_color(0.7, 0.7, 0.7) == Rgb{68, 1, 84});      // empty range: t = 0
+  CHECK(ergo_color(0.7, 0.7, 0.7) == Rgb{68, 1, 84});  // empty range: t = 0
 }
 
 TEST_CASE("quantize_ergo_value: nearest multiple, idempotent", "[formats][octomap]") {
@@ -344,8 +351,7 @@ TEST_CASE("octree_stats and write stats of tree (a)", "[formats][octomap]") {
   CHECK(w.value_max >= test::kBlockValue);
 }
 
-TEST_CASE("ErgoOcTree: resolution and key range extremes survive the file",
-          "[formats][octomap]") {
+TEST_CASE("ErgoOcTree: resolution and key range extremes survive the file", "[formats][octomap]") {
   TempDir dir;
   const std::string path = dir.file("r.ot");
   auto all = [](double, double, double) { return true; };

@@ -24,8 +24,7 @@ using csef::formats::test::TsefGrid;
 namespace {
 
 template <class T>
-void require_error(const csef::Result<T>& r, const std::string& path,
-                   const std::string& fragment) {
+void require_error(const csef::Result<T>& r, const std::string& path, const std::string& fragment) {
   REQUIRE_FALSE(r.ok());
   INFO("error: " << r.error());
   CHECK(r.error().rfind(path + ": ", 0) == 0);

@@ -14,14 +14,17 @@ namespace csef::formats::test {
 /// A grid of voxels k0[a] .. k0[a] + n[a] - 1 per axis at resolution r: node coordinates
 /// (k + 0.5) r, as the OctoMap writers require.
 struct TsefGrid {
-  double r = 0.02;                     ///< m
+  double r = 0.02;                       ///< m
   std::array<int, 3> k0{-12, -12, -12};  ///< voxel index of node 0 per axis
   std::array<int, 3> n{24, 24, 24};      ///< nodes per axis
 
-  double centre(int axis, int i) const { return (k0[static_cast<std::size_t>(axis)] + i + 0.5) * r; }
+  double centre(int axis, int i) const {
+    return (k0[static_cast<std::size_t>(axis)] + i + 0.5) * r;
+  }
   std::size_t index(int i, int j, int k) const {
     return (static_cast<std::size_t>(i) * static_cast<std::size_t>(n[1]) +
-            static_cast<std::size_t>(j)) * static_cast<std::size_t>(n[2]) +
+            static_cast<std::size_t>(j)) *
+               static_cast<std::size_t>(n[2]) +
            static_cast<std::size_t>(k);
   }
 };

@@ -41,11 +41,11 @@ struct OctreeOptions {
 
 /// What a tree holds, for `csef inspect` and for the write functions' callers.
 struct OctreeStats {
-  std::string tree_type;       ///< "csef::ErgoOcTree", "ColorOcTree" or "OcTree"
-  double resolution = 0.0;     ///< voxel edge r (m)
-  std::uint64_t voxels = 0;    ///< finest-level voxels covered by leaves (= leaves unpruned)
-  std::uint64_t leaves = 0;    ///< leaves stored (after pruning)
-  std::uint64_t nodes = 0;     ///< all nodes stored (inner nodes + leaves)
+  std::string tree_type;         ///< "csef::ErgoOcTree", "ColorOcTree" or "OcTree"
+  double resolution = 0.0;       ///< voxel edge r (m)
+  std::uint64_t voxels = 0;      ///< finest-level voxels covered by leaves (= leaves unpruned)
+  std::uint64_t leaves = 0;      ///< leaves stored (after pruning)
+  std::uint64_t nodes = 0;       ///< all nodes stored (inner nodes + leaves)
   std::uint64_t file_bytes = 0;  ///< size of the .ot file (bytes)
   /// F_e range (rad) of the leaves: for an ErgoOcTree the stored values; for a ColorOcTree
   /// written by write_color_octree the colormap range [value_min, value_max] (recorded in a
@@ -91,8 +91,8 @@ Result<FieldFile> read_ergo_octree(const std::string& path, float penalty,
                                    std::uint64_t max_voxels = kDefaultMaxOctreeVoxels);
 
 /// read_ergo_octree followed by to_runtime_grid (the value layer on the x, y, z axes).
-Result<runtime::AnyGrid> read_ergo_octree_grid(
-    const std::string& path, float penalty, std::uint64_t max_voxels = kDefaultMaxOctreeVoxels);
+Result<runtime::AnyGrid> read_ergo_octree_grid(const std::string& path, float penalty,
+                                               std::uint64_t max_voxels = kDefaultMaxOctreeVoxels);
 
 /// Reads only the header and the node structure of an .ot file of type csef::ErgoOcTree,
 /// ColorOcTree or OcTree (no tree is built). Errors as read_ergo_octree for missing, non-.ot,
