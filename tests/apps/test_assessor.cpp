@@ -96,7 +96,7 @@ TEST_CASE("assessor configs: every bad input names the file, key and value") {
   CHECK(error_of("[field]\nmodel = upper_limb4\n[task]\nregion = point\nq_opt = 0,0,0,0\ntau = 2.5\n") ==
         "task.tau = '2.5': only used with task.region = assessor or task.q_opt = assessor");
   CHECK(error_of("[field]\nmodel = planar2\n[task]\nregion = assessor\ntau = 2.5\n") ==
-        "missing field.model = upper_limb4 (the RULA assessor scores the 4-DoF upper limb)");
+        "field.model = 'planar2': the RULA assessor scores the 4-DoF upper limb only (use upper_limb4)");
   CHECK(error_of("[field]\nmodel = planar2\n[subject]\narm = both\n[task]\npreset = paper\n") ==
         "subject.arm = 'both': both arms need model upper_limb4");
   CHECK(error_of(base + "[task]\ntargets = 1, 2\n") ==

@@ -93,7 +93,7 @@ std::optional<Error> read_assessor(const Reader& r, BakeConfig& c) {
       return r.bad(key, "only used with task.region = assessor or task.q_opt = assessor");
   if (!needs) return std::nullopt;
   if (c.model != "upper_limb4")
-    return r.missing("field.model = upper_limb4", "the RULA assessor scores the 4-DoF upper limb");
+    return r.bad("field.model", "the RULA assessor scores the 4-DoF upper limb only (use upper_limb4)");
   AssessorConfig a;
   if (r.has("task.assessor") && std::string(trim(r.raw("task.assessor"))) != "rula")
     return r.bad("task.assessor", "unknown assessor (expected rula)");
@@ -270,7 +270,8 @@ Result<BakeConfig> load_bake_config(const std::string& path) {
       if (c.csef.region.lower[i] > c.csef.region.upper[i])
         return r.bad("task.box_upper", "below task.box_lower on joint " + std::to_string(i + 1));
   }
-  if (kind == fields::RegionKind::Ball && !have_preset && !r.has("task.epsilon"))
+  if (kind == fields::RegionKind::Ball && !have_preset && !r.has("task.epsilon") &&
+      !c.region_from_assessor)
     return r.missing("task.epsilon", "a ball region needs its radius");
   if (kind != fields::RegionKind::Box && !have_preset && !r.has("task.q_opt") && !c.assessor)
     return r.missing("task.q_opt", "a point or ball region needs its centre");
