@@ -32,7 +32,11 @@ find_package(octomap REQUIRED)
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
 
 if(CSEF_SANITIZE)
-  add_compile_options(-fsanitize=${CSEF_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  # -O1: Eigen at -O0 runs 50-100x slower than optimised, which would make the sanitizer
+  # run of the suite take an hour; -O1 keeps the sanitizers' reports exact (it comes after,
+  # and so overrides, the build type's -O0).
+  add_compile_options(-fsanitize=${CSEF_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all
+                      -O1 -g)
   add_link_options(-fsanitize=${CSEF_SANITIZE})
 endif()
 
