@@ -5,8 +5,10 @@ add_library(csef_cli STATIC
   cli/src/bake_config.cpp
   cli/src/field_metadata.cpp
   cli/src/bake_job.cpp
+  cli/src/tsef_job.cpp
   cli/src/verify.cpp
   cli/src/verify_region.cpp
+  cli/src/verify_tsef.cpp
   cli/src/command_line.cpp
   cli/src/cmd_bake.cpp
   cli/src/cmd_inspect.cpp

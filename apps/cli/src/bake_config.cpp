@@ -35,8 +35,8 @@ const char* const kKeys[] = {
     "assessor.abduction_threshold_deg", "assessor.shoulder_half_width", "assessor.side_threshold",
     "assessor.shoulder_raised", "assessor.arm_supported", "assessor.wrist", "assessor.wrist_twist",
     "assessor.muscle_use", "assessor.force", "assessor.neck", "assessor.trunk", "assessor.legs",
-    "grid.points",     "grid.store_gradient",
-    "output.file",
+    "grid.points",     "grid.store_gradient", "grid.spacing", "task.p0",
+    "output.file",     "output.octomap",
 };
 
 fields::JointVector to_joints(const std::vector<double>& v) {
@@ -141,6 +141,38 @@ std::optional<Error> read_assessor(const Reader& r, BakeConfig& c) {
   return std::nullopt;
 }
 
+// The task-space keys: voxel size, shoulder origin, OctoMap output.
+std::optional<Error> read_tsef(const Reader& r, BakeConfig& c) {
+  const std::size_t task_dim = c.model == "planar2" ? 2 : 3;
+  if (r.has("grid.points")) return r.bad("grid.points", "a tsef grid is set by grid.spacing (m)");
+  if (c.region_from_assessor)
+    return r.bad("task.region", "a tsef needs an analytic region (point, ball or box); "
+                                "use task.q_opt = assessor for the assessor's optimum");
+  c.spacing = c.model == "planar2" ? 0.02 : 0.01;
+  std::optional<Error> err;
+  auto positive = [](const std::string& s) -> Result<double> {
+    Result<double> v = parse_real(s);
+    if (v && !(v.value() > 0.0)) return make_error("must be positive");
+    return v;
+  };
+  read(r, "grid.spacing", c.spacing, positive, err);
+  if (err) return err;
+  c.p0.assign(task_dim, 0.0);
+  if (r.has("task.p0")) {
+    Result<std::vector<double>> p = parse_real_list(r.raw("task.p0"));
+    if (!p) return r.bad("task.p0", p.error());
+    if (p->size() != task_dim)
+      return r.bad("task.p0", std::to_string(p->size()) + " coordinates, the task space of " +
+                                  c.model + " has " + std::to_string(task_dim));
+    c.p0 = *p;
+  }
+  c.octomap = task_dim == 3;
+  read(r, "output.octomap", c.octomap, parse_bool, err);
+  if (err) return err;
+  if (c.octomap && task_dim != 3) return r.bad("output.octomap", "OctoMap trees are 3-D only");
+  return std::nullopt;
+}
+
 }  // namespace
 
 Result<BakeConfig> load_bake_config(const std::string& path) {
@@ -175,7 +207,8 @@ Result<BakeConfig> load_bake_config(const std::string& path) {
   };
   read(r, "field.kind", c.kind, word, err);
   if (err) return *err;
-  if (c.kind != "csef") return r.bad("field.kind", "unknown field kind (expected csef)");
+  if (c.kind != "csef" && c.kind != "tsef")
+    return r.bad("field.kind", "unknown field kind (expected csef or tsef)");
   if (!r.has("field.model")) return r.missing("field.model", "planar2 or upper_limb4");
   c.model = std::string(trim(r.raw("field.model")));
   if (c.model != "planar2" && c.model != "upper_limb4")
@@ -302,6 +335,12 @@ Result<BakeConfig> load_bake_config(const std::string& path) {
   }
   read(r, "grid.store_gradient", c.store_gradient, parse_bool, err);
   if (err) return *err;
+  if (c.kind == "tsef") {
+    if (auto e = read_tsef(r, c)) return *e;
+  } else {
+    for (const char* key : {"grid.spacing", "task.p0", "output.octomap"})
+      if (r.has(key)) return r.bad(key, "only used with field.kind = tsef");
+  }
   if (r.has("output.file")) c.output = std::string(trim(r.raw("output.file")));
 
   // The model's limits must be sane for the grid to span them.

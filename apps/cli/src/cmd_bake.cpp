@@ -1,4 +1,5 @@
 // csef bake CONFIG.ini: config -> grid -> sampled field -> atomic HDF5 write.
+#include <algorithm>
 #include <iomanip>
 #include <ostream>
 
@@ -6,12 +7,61 @@
 #include "csef/baker/bake_csef.hpp"
 #include "csef/cli/bake_config.hpp"
 #include "csef/cli/bake_job.hpp"
+#include "csef/cli/tsef_job.hpp"
+#include "csef/formats/octomap_io.hpp"
 #include "csef/cli/field_metadata.hpp"
 #include "csef/cli/parse.hpp"
 #include "csef/formats/hdf5_io.hpp"
 
 namespace csef::cli {
 namespace po = boost::program_options;
+namespace {
+
+// "out/x.h5" -> "out/x" + suffix.
+std::string with_suffix(const std::string& path, const std::string& suffix) {
+  const std::size_t slash = path.find_last_of('/');
+  const std::size_t dot = path.find_last_of('.');
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return path + suffix;
+  return path.substr(0, dot) + suffix;
+}
+
+int bake_tsef_files(const BakeConfig& config, const std::string& path,
+                    const baker::BakeOptions& options, std::ostream& out, std::ostream& err) {
+  baker::TsefBakeOptions t;
+  t.threads = options.threads;
+  t.quiet = options.quiet;
+  t.max_memory = options.max_memory;
+  Result<std::vector<TsefProduct>> products = tsef_job(config, path, t);
+  if (!products) return err << "csef bake: " << products.error() << "\n", kExitBadInput;
+  for (const TsefProduct& p : products.value()) {
+    if (Result<void> w = formats::write_field(p.path, p.file); !w)
+      return err << "csef bake: " << w.error() << "\n", kExitBadInput;
+    std::string trees;
+    if (config.octomap) {
+      const std::string ergo = with_suffix(p.path, ".ot"), color = with_suffix(p.path, ".color.ot");
+      if (Result<void> w = formats::write_ergo_octree(ergo, p.file); !w)
+        return err << "csef bake: " << w.error() << "\n", kExitBadInput;
+      if (Result<void> w = formats::write_color_octree(color, p.file); !w)
+        return err << "csef bake: " << w.error() << "\n", kExitBadInput;
+      trees = ", " + ergo + ", " + color;
+    }
+    const baker::TsefBakeStats& s = p.stats;
+    double h3 = 1.0;
+    for (const auto& a : p.file.axes) h3 *= a.axis.spacing();
+    out << "baked tsef " << config.model
+        << (config.model == "upper_limb4" ? (p.side == fields::Side::Right ? " right" : " left") : "")
+        << " (subject " << config.subject.name << ", task " << config.task << "): " << s.voxels
+        << " voxels in " << std::fixed << std::setprecision(2) << s.seconds << " s on " << s.threads
+        << " thread(s) (" << std::setprecision(0) << static_cast<double>(s.voxels) / std::max(s.seconds, 1e-9)
+        << " voxels/s), " << s.reachable_voxels << " reachable (" << std::setprecision(4)
+        << static_cast<double>(s.reachable_voxels) * h3 << (p.file.axes.size() == 3 ? " m^3" : " m^2")
+        << "), max |FK(q*) - p| " << std::scientific << std::setprecision(1) << s.max_fk_error
+        << " m -> " << p.path << trees << "\n" << std::defaultfloat;
+  }
+  return kExitOk;
+}
+
+}  // namespace
 
 int run_bake(const Args& args, std::ostream& out, std::ostream& err) {
   po::options_description desc("options");
@@ -49,6 +99,7 @@ int run_bake(const Args& args, std::ostream& out, std::ostream& err) {
                << "\n",
            kExitBadInput;
 
+  if (config->kind == "tsef") return bake_tsef_files(config.value(), path, options, out, err);
   Result<std::vector<BakeProduct>> products = bake_job(config.value(), path, options);
   if (!products) return err << "csef bake: " << products.error() << "\n", kExitBadInput;
   // Every product is baked before the first is written, so a failed bake writes nothing;

@@ -1,5 +1,6 @@
 // csef inspect FILE: what a safety engineer wants to know about a baked file before use.
 #include <algorithm>
+#include <map>
 #include <cmath>
 #include <iomanip>
 #include <ostream>
@@ -30,6 +31,40 @@ std::string show(const formats::AttributeValue& v) {
     for (std::size_t k = 0; k < sv->size(); ++k) s << (k ? ", " : "") << (*sv)[k];
   }
   return s.str();
+}
+
+// Reachable volume, branch-count histogram and branch-switch fraction of a TSEF.
+void print_tsef(std::ostream& out, const formats::FieldFile& f) {
+  const formats::Layer* reach = f.find_layer("reachable");
+  const formats::Layer* branches = f.find_layer("branch_count");
+  const formats::Layer* switches = f.find_layer("branch_switch");
+  if (!reach || !branches) return;
+  double cell = 1.0;
+  for (const auto& a : f.axes) cell *= a.axis.spacing();
+  std::uint64_t reachable = 0, switched = 0;
+  std::map<int, std::uint64_t> histogram;
+  double lo = INFINITY, hi = -INFINITY;
+  for (std::size_t i = 0; i < reach->data.size(); ++i) {
+    ++histogram[static_cast<int>(branches->data[i])];
+    if (reach->data[i] == 0.0f) continue;
+    ++reachable;
+    lo = std::min(lo, static_cast<double>(f.value.data[i]));
+    hi = std::max(hi, static_cast<double>(f.value.data[i]));
+    if (switches && switches->data[i] != 0.0f) ++switched;
+  }
+  const char* unit = f.axes.size() == 3 ? "m^3" : "m^2";
+  out << std::setprecision(6);
+  out << "reachable " << reachable << " of " << reach->data.size() << " voxels, "
+      << static_cast<double>(reachable) * cell << " " << unit << "; F_e " << lo << " .. " << hi
+      << " rad there (unreachable voxels hold the penalty)\n";
+  out << "branches  ";
+  for (const auto& [count, n] : histogram) out << count << ": " << n << " voxels  ";
+  out << "\n";
+  if (switches)
+    out << "switches  " << std::fixed << std::setprecision(2)
+        << 100.0 * static_cast<double>(switched) / static_cast<double>(std::max<std::uint64_t>(reachable, 1))
+        << "% of reachable voxels on a branch-switch surface (the lookup is not smooth there)\n"
+        << std::defaultfloat << std::setprecision(6);
 }
 
 }  // namespace
@@ -78,10 +113,11 @@ int run_inspect(const Args& args, std::ostream& out, std::ostream& err) {
   out << "values    min " << lo << ", median " << pct(0.5) << ", mean "
       << sum / static_cast<double>(std::max<std::size_t>(v.size(), 1)) << ", p95 " << pct(0.95)
       << ", max " << hi << " " << f.value.units << "\n";
-  out << "inside    " << std::fixed << std::setprecision(2)
+  if (f.kind != "tsef") out << "inside    " << std::fixed << std::setprecision(2)
       << 100.0 * static_cast<double>(inside) / static_cast<double>(std::max<std::size_t>(v.size(), 1))
       << "% of nodes inside Omega (f_e <= 0)\n"
       << std::defaultfloat << std::setprecision(6);
+  if (f.kind == "tsef") print_tsef(out, f);
   Result<formats::FileSizes> sizes = formats::file_sizes(path);
   if (sizes) {
     out << "size      " << baker::format_bytes(sizes->file_bytes) << " on disk, "

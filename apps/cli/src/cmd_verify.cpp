@@ -8,6 +8,7 @@
 #include "csef/cli/parse.hpp"
 #include "csef/cli/verify.hpp"
 #include "csef/cli/verify_region.hpp"
+#include "csef/cli/verify_tsef.hpp"
 #include "csef/formats/hdf5_io.hpp"
 
 namespace csef::cli {
@@ -58,6 +59,25 @@ int run_verify(const Args& args, std::ostream& out, std::ostream& err) {
   const std::string path = p.vm["file"].as<std::string>();
   Result<formats::FieldFile> file = formats::read_field(path);
   if (!file) return err << "csef verify: " << file.error() << "\n", kExitBadInput;
+  if (file->kind == "tsef") {
+    TsefVerifyOptions to;
+    to.voxels = std::min<std::uint64_t>(options.samples, 60);
+    to.seed = options.seed;
+    if (options.tolerance >= 0) to.tolerance = options.tolerance;
+    Result<TsefVerifyReport> r = verify_tsef(file.value(), to);
+    if (!r) return err << "csef verify: " << path << ": " << r.error() << "\n", kExitBadInput;
+    out << std::setprecision(4);
+    out << "verify " << path << " against a brute-force ergonomic IK (dense joint sampling, "
+           "Newton projection, nullspace descent)\n"
+        << "  " << r->voxels << " random reachable voxels: baked above brute force by at most "
+        << r->max_above << " rad, below by at most " << r->max_below << " rad; brute force found no "
+        << "solution at " << r->brute_missed << "\n"
+        << "  stored q*: max |FK(q*) - p| " << r->max_fk_error << " m, max joint-limit excess "
+        << r->max_limit_excess << " rad, max |F_e - f_e(q*)| " << r->max_qstar_mismatch << " rad\n"
+        << "  tolerance " << to.tolerance << " rad\n"
+        << (r->passed ? "PASS" : "FAIL") << "\n";
+    return r->passed ? kExitOk : kExitCheckFailed;
+  }
   if (file->kind != "csef")
     return err << "csef verify: " << path << ": kind '" << file->kind
                << "' is not verified by this version (expected csef)\n",

@@ -146,14 +146,14 @@ Result<fields::RulaOptions> rula_options_from_file(const formats::FieldFile& fil
   return o;
 }
 
-Result<fields::CsefDefinition> csef_from_file(const formats::FieldFile& file) {
-  const auto d = static_cast<std::size_t>(file.axes.size());
+Result<fields::CsefDefinition> csef_from_file(const formats::FieldFile& file, int dof) {
+  const auto d = static_cast<std::size_t>(dof > 0 ? dof : static_cast<int>(file.axes.size()));
   auto joints = [&](const std::string& name) -> Result<fields::JointVector> {
     Result<std::vector<double>> v = numbers_attribute(file, name);
     if (!v) return make_error(v.error());
     if (v->size() != d)
       return make_error("attribute '" + name + "' has " + std::to_string(v->size()) +
-                        " entries, the grid has " + std::to_string(d) + " axes");
+                        " entries, the field has " + std::to_string(d) + " joints");
     return to_joints(*v);
   };
   fields::CsefDefinition e;

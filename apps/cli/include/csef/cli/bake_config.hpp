@@ -49,7 +49,10 @@ struct BakeConfig {
   bool q_opt_from_assessor = false;  ///< task.q_opt = assessor: the surrogate's minimum
   std::vector<fields::Side> arms;    ///< one bake per arm (subject.arm = both: right, left)
   std::vector<double> targets;       ///< task.targets: task-space points (m), 3 per point
-  std::vector<int> points;      ///< per-axis node counts
+  std::vector<int> points;      ///< per-axis node counts (kind csef)
+  double spacing = 0.0;         ///< task-space voxel size (m, kind tsef)
+  std::vector<double> p0;       ///< shoulder origin in the task frame (m, kind tsef)
+  bool octomap = true;          ///< kind tsef, 3-D: also write the two OctoMap trees
   bool store_gradient = true;
   std::string output;           ///< output file path, "" if the config names none
 };

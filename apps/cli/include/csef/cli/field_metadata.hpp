@@ -31,7 +31,9 @@ Result<fields::RulaOptions> rula_options_from_file(const formats::FieldFile& fil
 
 /// Rebuilds the analytic CSEF definition from a file's metadata (region, q_opt, epsilon,
 /// box corners, weights, signed). Errors name the missing or malformed attribute.
-Result<fields::CsefDefinition> csef_from_file(const formats::FieldFile& file);
+/// `dof` is the joint count of the field (the grid's dimension for a csef file, the model's
+/// for a tsef file); <= 0 takes the grid's dimension.
+Result<fields::CsefDefinition> csef_from_file(const formats::FieldFile& file, int dof = 0);
 
 /// Reads a numeric array / string / integer attribute; errors name it.
 Result<std::vector<double>> numbers_attribute(const formats::FieldFile& file,
