@@ -72,6 +72,15 @@ int run_slice(const Args& args, std::ostream& out, std::ostream& err) {
     csv << file->axes[ax].name << "," << file->axes[ay].name << ",value,g_" << file->axes[ax].name
         << ",g_" << file->axes[ay].name << ",status\n";
   }
+  // Task-space fields hold a penalty where unreachable: drawn grey, kept out of the range.
+  double cut = INFINITY;  // values above are drawn grey and kept out of the range
+  // Anything above the largest reachable value is (interpolated with) the penalty.
+  if (const formats::Layer* reach = file->find_layer("reachable")) {
+    double top = 0.0;
+    for (std::size_t i = 0; i < reach->data.size(); ++i)
+      if (reach->data[i] != 0.0f) top = std::max(top, static_cast<double>(file->value.data[i]));
+    cut = top * (1.0 + 1e-6);
+  }
   double lo = INFINITY, hi = -INFINITY;
   std::vector<double> q = at;
   for (int row = 0; row < n; ++row) {
@@ -81,8 +90,10 @@ int run_slice(const Args& args, std::ostream& out, std::ostream& err) {
       double v = 0;
       const runtime::Status s = grid->sample(q.data(), &v, g.data());
       value[static_cast<std::size_t>(row) * n + col] = v;
-      lo = std::min(lo, v);
-      hi = std::max(hi, v);
+      if (v <= cut) {
+        lo = std::min(lo, v);
+        hi = std::max(hi, v);
+      }
       if (csv) csv << q[ax] << "," << q[ay] << "," << v << "," << g[ax] << "," << g[ay] << ","
                    << runtime::to_string(s) << "\n";
     }
@@ -96,6 +107,7 @@ int run_slice(const Args& args, std::ostream& out, std::ostream& err) {
         const double v = value[static_cast<std::size_t>(row) * n + col];
         auto c = viridis((v - lo) / span);
         if (v <= 0.0) c = {255, 255, 255};  // Omega
+        if (v > cut) c = {160, 160, 160};  // unreachable (or blended with it)
         // Darken pixels where an iso-line crosses to the right or below neighbour.
         const double right = col + 1 < n ? value[static_cast<std::size_t>(row) * n + col + 1] : v;
         const double down = row + 1 < n ? value[static_cast<std::size_t>(row + 1) * n + col] : v;
@@ -109,7 +121,7 @@ int run_slice(const Args& args, std::ostream& out, std::ostream& err) {
   }
   out << "slice of " << path << " over " << file->axes[ax].name << " x " << file->axes[ay].name
       << ": value " << lo << " .. " << hi << " " << file->value.units
-      << " (white: Omega, dark lines every 0.25)\n";
+      << " (white: Omega, grey: unreachable, dark lines every 0.25)\n";
   return kExitOk;
 }
 
