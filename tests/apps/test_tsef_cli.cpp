@@ -129,3 +129,28 @@ TEST_CASE("tsef configs: bad keys name the file, key and value") {
         "field.kind = 'vsef': unknown field kind (expected csef or tsef)");
   CHECK(error_of(base + "[task]\nregion = assessor\ntau = 2.5\n").find("task.region = ") == 0);
 }
+
+TEST_CASE("tsef 4-DoF: the shipped 1 cm config bakes and verifies") {
+  const auto dir = scratch_dir("tsef-4dof-default");
+  const std::string out = (dir / "t.h5").string();
+  auto bake = csef_run({"bake", source_path("configs/upper_limb_4dof_tsef.ini"), "--out", out, "-q"});
+  INFO(bake.err);
+  REQUIRE(bake.code == 0);
+  CHECK(std::filesystem::exists(dir / "t.ot"));
+  CHECK(std::filesystem::exists(dir / "t.color.ot"));
+  auto verify = csef_run({"verify", out, "--samples", "20"});
+  INFO(verify.out << verify.err);
+  CHECK(verify.code == 0);
+}
+
+TEST_CASE("every config in configs/ loads") {
+  int n = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(source_path("configs"))) {
+    if (entry.path().extension() != ".ini") continue;
+    auto c = cli::load_bake_config(entry.path().string());
+    INFO(entry.path() << ": " << c.error());
+    CHECK(c.ok());
+    ++n;
+  }
+  CHECK(n >= 13);
+}
