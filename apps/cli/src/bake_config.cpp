@@ -39,12 +39,6 @@ const char* const kKeys[] = {
     "output.file",     "output.octomap",
 };
 
-fields::JointVector to_joints(const std::vector<double>& v) {
-  fields::JointVector j(static_cast<Eigen::Index>(v.size()));
-  for (std::size_t i = 0; i < v.size(); ++i) j[static_cast<Eigen::Index>(i)] = v[i];
-  return j;
-}
-
 class Reader {
  public:
   Reader(std::string path, std::map<std::string, std::string> values)
@@ -244,7 +238,7 @@ Result<BakeConfig> load_bake_config(const std::string& path) {
     if (static_cast<int>(v->size()) != dof)
       return r.bad(key, std::to_string(v->size()) + " entries, model " + c.model + " has " +
                             std::to_string(dof) + " joints");
-    (std::string(key) == "subject.lower" ? c.subject.lower : c.subject.upper) = to_joints(*v);
+    (std::string(key) == "subject.lower" ? c.subject.lower : c.subject.upper) = fields::to_joint_vector(*v);
   }
 
   // Task: the paper's preset for the model, then explicit keys override.
@@ -273,7 +267,7 @@ Result<BakeConfig> load_bake_config(const std::string& path) {
     if (static_cast<int>(v->size()) != dof)
       return r.bad(key, std::to_string(v->size()) + " entries, model " + c.model + " has " +
                             std::to_string(dof) + " joints");
-    out = to_joints(*v);
+    out = fields::to_joint_vector(*v);
     return std::nullopt;
   };
   if (r.has("task.q_opt") && std::string(trim(r.raw("task.q_opt"))) == "assessor") {

@@ -4,20 +4,6 @@
 #include <ctime>
 
 namespace csef::cli {
-namespace {
-
-std::vector<double> to_std(const fields::JointVector& v) {
-  return std::vector<double>(v.data(), v.data() + v.size());
-}
-
-fields::JointVector to_joints(const std::vector<double>& v) {
-  fields::JointVector j(static_cast<Eigen::Index>(v.size()));
-  for (std::size_t i = 0; i < v.size(); ++i) j[static_cast<Eigen::Index>(i)] = v[i];
-  return j;
-}
-
-}  // namespace
-
 std::string utc_now() {
   const std::time_t t = std::time(nullptr);
   std::tm tm{};
@@ -25,6 +11,14 @@ std::string utc_now() {
   char buf[32];
   std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
   return buf;
+}
+
+void append_provenance(std::vector<formats::Attribute>& a, const BakeConfig& c) {
+  a.push_back({"tool", std::string("csef")});
+  a.push_back({"tool_version", std::string(kToolVersion)});
+  a.push_back({"created_utc", utc_now()});
+  a.push_back({"config_file", c.path});
+  a.push_back({"config_text", c.text});
 }
 
 formats::FieldFile make_csef_file(const BakeConfig& c, const BakeDescription& used,
@@ -48,8 +42,8 @@ formats::FieldFile make_csef_file(const BakeConfig& c, const BakeDescription& us
   a.push_back({"model_dof", static_cast<std::int64_t>(model.dof)});
   a.push_back({"joint_names", model.joint_names});
   a.push_back({"joint_long_names", model.joint_long_names});
-  a.push_back({"joint_lower", to_std(model.lower)});
-  a.push_back({"joint_upper", to_std(model.upper)});
+  a.push_back({"joint_lower", fields::to_std_vector(model.lower)});
+  a.push_back({"joint_upper", fields::to_std_vector(model.upper)});
   a.push_back({"subject", c.subject.name});
   if (model.name == "upper_limb4") {
     const fields::ArmSegments s = c.subject.segments();
@@ -82,21 +76,17 @@ formats::FieldFile make_csef_file(const BakeConfig& c, const BakeDescription& us
   }
   if (c.q_opt_from_assessor) a.push_back({"q_opt_source", std::string("assessor")});
   if (e.region.kind != fields::RegionKind::Box || used.from_assessor)
-    a.push_back({"q_opt", to_std(e.region.center)});
+    a.push_back({"q_opt", fields::to_std_vector(e.region.center)});
   if (!used.from_assessor && e.region.kind == fields::RegionKind::Ball)
     a.push_back({"epsilon", e.region.epsilon});
   if (!used.from_assessor && e.region.kind == fields::RegionKind::Box) {
-    a.push_back({"box_lower", to_std(e.region.lower)});
-    a.push_back({"box_upper", to_std(e.region.upper)});
+    a.push_back({"box_lower", fields::to_std_vector(e.region.lower)});
+    a.push_back({"box_upper", fields::to_std_vector(e.region.upper)});
   }
-  a.push_back({"weights", to_std(e.weights)});
+  a.push_back({"weights", fields::to_std_vector(e.weights)});
   a.push_back({"signed", static_cast<std::int64_t>(e.signed_inside ? 1 : 0)});
   a.push_back({"grid_spacing", baked.grid.spacing()});
-  a.push_back({"tool", std::string("csef")});
-  a.push_back({"tool_version", std::string(kToolVersion)});
-  a.push_back({"created_utc", utc_now()});
-  a.push_back({"config_file", c.path});
-  a.push_back({"config_text", c.text});
+  append_provenance(a, c);
   return f;
 }
 
@@ -154,7 +144,7 @@ Result<fields::CsefDefinition> csef_from_file(const formats::FieldFile& file, in
     if (v->size() != d)
       return make_error("attribute '" + name + "' has " + std::to_string(v->size()) +
                         " entries, the field has " + std::to_string(d) + " joints");
-    return to_joints(*v);
+    return fields::to_joint_vector(*v);
   };
   fields::CsefDefinition e;
   Result<std::string> region = string_attribute(file, "region");

@@ -13,10 +13,6 @@ namespace {
 
 std::vector<float> widen(const std::vector<std::uint8_t>& v) { return {v.begin(), v.end()}; }
 
-std::vector<double> to_std(const fields::JointVector& v) {
-  return std::vector<double>(v.data(), v.data() + v.size());
-}
-
 }  // namespace
 
 Result<baker::GridSpec> octomap_aligned_grid(const fields::TsefDefinition& def, double h) {
@@ -88,8 +84,8 @@ formats::FieldFile make_tsef_file(const BakeConfig& c, fields::Side side, const 
   a.push_back({"model", model.name});
   a.push_back({"model_dof", static_cast<std::int64_t>(model.dof)});
   a.push_back({"joint_names", model.joint_names});
-  a.push_back({"joint_lower", to_std(model.lower)});
-  a.push_back({"joint_upper", to_std(model.upper)});
+  a.push_back({"joint_lower", fields::to_std_vector(model.lower)});
+  a.push_back({"joint_upper", fields::to_std_vector(model.upper)});
   a.push_back({"subject", c.subject.name});
   if (model.name == "upper_limb4") {
     const fields::ArmSegments s = std::get<fields::UpperLimb4>(d.model).segments();
@@ -109,22 +105,18 @@ formats::FieldFile make_tsef_file(const BakeConfig& c, fields::Side side, const 
   a.push_back({"damping_lambda_m", d.damping});
   a.push_back({"swivel_samples", static_cast<std::int64_t>(d.swivel_samples)});
   a.push_back({"region", std::string(fields::to_string(d.field.region.kind))});
-  if (d.field.region.kind != fields::RegionKind::Box) a.push_back({"q_opt", to_std(d.field.region.center)});
+  if (d.field.region.kind != fields::RegionKind::Box) a.push_back({"q_opt", fields::to_std_vector(d.field.region.center)});
   if (c.q_opt_from_assessor) a.push_back({"q_opt_source", std::string("assessor")});
   if (d.field.region.kind == fields::RegionKind::Ball) a.push_back({"epsilon", d.field.region.epsilon});
   if (d.field.region.kind == fields::RegionKind::Box) {
-    a.push_back({"box_lower", to_std(d.field.region.lower)});
-    a.push_back({"box_upper", to_std(d.field.region.upper)});
+    a.push_back({"box_lower", fields::to_std_vector(d.field.region.lower)});
+    a.push_back({"box_upper", fields::to_std_vector(d.field.region.upper)});
   }
-  a.push_back({"weights", to_std(d.field.weights)});
+  a.push_back({"weights", fields::to_std_vector(d.field.weights)});
   a.push_back({"signed", static_cast<std::int64_t>(d.field.signed_inside ? 1 : 0)});
   a.push_back({"grid_spacing", b.grid.spacing()});
   a.push_back({"max_fk_error_m", b.stats.max_fk_error});
-  a.push_back({"tool", std::string("csef")});
-  a.push_back({"tool_version", std::string(kToolVersion)});
-  a.push_back({"created_utc", utc_now()});
-  a.push_back({"config_file", c.path});
-  a.push_back({"config_text", c.text});
+  append_provenance(a, c);
   return f;
 }
 

@@ -40,6 +40,9 @@ Result<std::vector<double>> numbers_attribute(const formats::FieldFile& file,
                                               const std::string& name);
 Result<std::string> string_attribute(const formats::FieldFile& file, const std::string& name);
 
+/// Appends what made a file: tool, tool_version, created_utc, config_file, config_text.
+void append_provenance(std::vector<formats::Attribute>& attributes, const BakeConfig& config);
+
 /// Current UTC time as ISO 8601 ("2026-12-12T13:45:00Z").
 std::string utc_now();
 
