@@ -49,7 +49,7 @@ TEST_CASE("tsef 2-DoF: the shipped config bakes, inspects, queries and verifies"
   CHECK(verify.code == 0);
 }
 
-TEST_CASE("tsef 4-DoF: HDF5 and OctoMap outputs agree; verify passes; both arms") {
+TEST_CASE("tsef 4-DoF: HDF5 and OctoMap outputs agree, verify passes, both arms") {
   const auto dir = scratch_dir("tsef-4dof");
   const std::string cfg = write_text(dir / "c.ini",
       "[field]\nkind = tsef\nmodel = upper_limb4\n[subject]\narm = both\n[task]\npreset = paper\n"
