@@ -38,7 +38,7 @@ TEST_CASE("config: the shipped configs load with the paper's parameters") {
   CHECK(c4->points.size() == 4);
 }
 
-TEST_CASE("config: a good minimal config; one count applies to every axis") {
+TEST_CASE("config: a good minimal config, one count applies to every axis") {
   const auto dir = scratch_dir("config-good");
   auto c = cli::load_bake_config(write_text(dir / "c.ini", kGood));
   REQUIRE(c.ok());
