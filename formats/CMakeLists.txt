@@ -1,7 +1,7 @@
 # csef::formats: file formats for baked fields. The csef HDF5 schema (docs/formats.md) lives
 # in src/*.cpp, one concept per file. HDF5 is a PRIVATE dependency: it appears neither in the
 # public headers nor in the link interface, so consumers of csef::formats need only
-# csef::runtime. (Room is left for other formats, e.g. OctoMap files, as further sources.)
+# csef::runtime. The OctoMap trees of a TSEF are further sources below (OctoMap private too).
 add_library(csef_formats
   # the in-memory model and its validation
   src/field_file.cpp
