@@ -84,4 +84,21 @@ class ByteViewBuf : public std::streambuf {
   }
 };
 
+/// Fills the stats both writers report (a null `stats` is allowed). Tree is an OctoMap tree
+/// type (ErgoOcTree, ColorOcTree); a template so this header needs no OctoMap include.
+template <class Tree, class Stats>
+void fill_write_stats(const Tree& tree, std::uint64_t voxels, std::uint64_t file_bytes, float lo,
+                      float hi, Stats* stats) {
+  if (stats == nullptr) return;
+  stats->tree_type = tree.getTreeType();
+  stats->resolution = tree.getResolution();
+  stats->voxels = voxels;
+  stats->leaves = tree.getNumLeafNodes();
+  stats->nodes = tree.size();
+  stats->file_bytes = file_bytes;
+  stats->has_value_range = true;
+  stats->value_min = lo;
+  stats->value_max = hi;
+}
+
 }  // namespace csef::formats::detail

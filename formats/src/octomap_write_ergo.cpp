@@ -55,17 +55,7 @@ Result<void> write_ergo_octree(const std::string& path, const FieldFile& tsef,
         "csef: F_e range [" + detail::octo_fmt(lo) + ", " + detail::octo_fmt(hi) + "] rad"};
     auto bytes = detail::write_ot_file(path, tree, comments);
     if (!bytes) return make_error(bytes.error());
-    if (stats != nullptr) {
-      stats->tree_type = tree.getTreeType();
-      stats->resolution = tree.getResolution();
-      stats->voxels = in->reachable_count;
-      stats->leaves = tree.getNumLeafNodes();
-      stats->nodes = tree.size();
-      stats->file_bytes = *bytes;
-      stats->has_value_range = true;
-      stats->value_min = lo;
-      stats->value_max = hi;
-    }
+    detail::fill_write_stats(tree, in->reachable_count, *bytes, lo, hi, stats);
     return {};
   } catch (const std::bad_alloc&) {
     return make_error(path + ": out of memory while building the octree");
