@@ -6,7 +6,8 @@
 namespace csef::fields {
 namespace {
 
-// Table A as REFERENCE.md prints it: [upper arm][lower arm][wrist][twist].
+// Table A of McAtamney and Corlett (1993) as docs/conventions.md section 4 prints it:
+// [upper arm][lower arm][wrist][twist].
 constexpr int kTableA[6][3][4][2] = {
     {{{1, 2}, {2, 2}, {2, 3}, {3, 3}},
      {{2, 2}, {2, 2}, {3, 3}, {3, 3}},

@@ -121,7 +121,7 @@ TEST_CASE("q_opt from the assessor: a point region at the surrogate's minimum") 
 }
 
 TEST_CASE("csef score: worked postures and bad input") {
-  // 30 deg flexion, elbow 80 deg: upper arm 2, lower arm 1, table A 2, grand 2 (REFERENCE.md).
+  // 30 deg flexion, elbow 80 deg: upper arm 2, lower arm 1, table A 2, grand 2 (RULA table A, docs/conventions.md).
   auto r = csef_run({"score", "--q", "0, pi/6, 0, -pi/18"});
   REQUIRE(r.code == 0);
   CHECK(r.out.find("upper arm 2 (position 2)") != std::string::npos);

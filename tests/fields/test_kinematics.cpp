@@ -1,6 +1,6 @@
 // Kinematic models against independent references: closed-form positions in named
-// postures, the REFERENCE.md convention, and the analytic Jacobians against central
-// finite differences of fk.
+// postures, the convention of docs/conventions.md section 2, and the analytic Jacobians against
+// central finite differences of fk.
 #include <catch2/catch.hpp>
 
 #include <numbers>
@@ -32,7 +32,7 @@ TEST_CASE("planar arm: closed-form postures and Jacobian") {
   }
 }
 
-TEST_CASE("upper limb: the canonical convention of REFERENCE.md section 2") {
+TEST_CASE("upper limb: the canonical convention of docs/conventions.md section 2") {
   const ArmSegments seg{0.3, 0.35};
   UpperLimb4 right(seg, Side::Right), left(seg, Side::Left);
   // q = 0: upper arm down, elbow at 90 degrees, forearm forward.

@@ -1,7 +1,7 @@
 // RULA on the 4-DoF upper limb and its differentiable surrogate: the tables against the text
-// of REFERENCE.md, band edges, worked cases computed by hand, the surrogate at every band
-// centre, its monotonicity between centres, its gradient against central differences, and
-// the assessor's optimum against a brute-force sampling.
+// of docs/conventions.md section 4, band edges, worked cases computed by hand, the surrogate at
+// every band centre, its monotonicity between centres, its gradient against central differences,
+// and the assessor's optimum against a brute-force sampling.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -49,7 +49,7 @@ RulaSurrogate surrogate(const RulaAngles& a, const RulaOptions& o = {}) {
   return *r;
 }
 
-// The digits of a table as REFERENCE.md prints it, in reading order.
+// The digits of a table as docs/conventions.md section 4 prints it, in reading order.
 std::vector<int> digits(const std::string& text) {
   std::vector<int> d;
   for (char c : text)
@@ -65,7 +65,7 @@ RulaAngles default_angles(const UpperLimb4& m) {
 
 }  // namespace
 
-TEST_CASE("rula tables: every entry as REFERENCE.md prints it") {
+TEST_CASE("rula tables: every entry as docs/conventions.md prints it") {
   // Table A with the "UAi:" and "LAj" labels stripped: for each UA, LA, wrist: twist 1, 2.
   const std::vector<int> a = digits(
       "12 22 23 33 22 22 33 33 23 33 33 44 "
@@ -101,7 +101,8 @@ TEST_CASE("rula tables: every entry as REFERENCE.md prints it") {
   for (int r = 1; r <= 8; ++r)
     for (int col = 1; col <= 7; ++col) REQUIRE(rula_table_c(r, col) == c[k++]);
 
-  // REFERENCE.md's example, and the open rows/columns ("8+", "7+") clamp.
+  // the example of docs/conventions.md section 4, and the open rows/columns ("8+", "7+")
+  // clamp.
   CHECK(rula_table_a(2, 1, 1, 1) == 2);
   CHECK(rula_table_c(11, 9) == 7);
   CHECK(rula_table_c(9, 1) == 5);
@@ -216,7 +217,7 @@ TEST_CASE("rula angles: the mapping on named postures") {
   }
 }
 
-TEST_CASE("rula score: REFERENCE.md's worked case and the adjustments") {
+TEST_CASE("rula score: the documented worked case and the adjustments") {
   const UpperLimb4 m;
   // Upper arm 30 deg flexion, elbow 80 deg: upper arm 2, lower arm 1, A(2,1,1,1) = 2.
   RulaScore s = score(m, posture(0, 30, 0, 80));

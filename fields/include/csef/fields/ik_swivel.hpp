@@ -1,4 +1,4 @@
-// Inverse kinematics of the 4-DoF upper limb (shared REFERENCE.md section 2) as a swivel
+// Inverse kinematics of the 4-DoF upper limb (docs/conventions.md, upper-limb model) as a swivel
 // family with its feasible arcs.
 //
 // The hand is h = R_s v(q4) with v(q4) = (L2 sin th, 0, -L1 - L2 cos th), th = q4 + pi/2.

@@ -1,4 +1,5 @@
-// The paper's default fields as named presets (section V and shared REFERENCE.md section 1).
+// The paper's default fields as named presets (paper sections V-A and V-B; the values are
+// listed with their sources in docs/conventions.md section 1).
 #pragma once
 
 #include "csef/fields/csef.hpp"

@@ -1,5 +1,5 @@
-// RULA's angle bands for the upper arm and the lower arm (McAtamney and Corlett 1993, as in
-// the shared REFERENCE.md section 3; the +-20 deg variant, not the +-15 deg one some
+// RULA's angle bands for the upper arm and the lower arm (McAtamney and Corlett 1993, as
+// transcribed in docs/conventions.md section 4; the +-20 deg variant, not the +-15 deg one some
 // worksheets print), their discrete scores, the representative "centre" of every band and
 // the smooth band functions of the surrogate. RULA speaks degrees, so this file does too.
 //

@@ -1,5 +1,5 @@
 // RULA's lookup tables A, B and C (McAtamney and Corlett, Applied Ergonomics 24(2), 1993),
-// transcribed from the shared REFERENCE.md section 3, and a C1, monotone interpolation of
+// transcribed in docs/conventions.md section 4, and a C1, monotone interpolation of
 // tables A and C for the differentiable surrogate (rula_surrogate.hpp).
 #pragma once
 

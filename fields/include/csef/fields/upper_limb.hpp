@@ -1,5 +1,5 @@
-// The 4-DoF human upper limb in the project's canonical convention (shared REFERENCE.md
-// section 2): body frame at the shoulder centre, x forward, y left, z up; three shoulder
+// The 4-DoF human upper limb in the project's canonical convention (docs/conventions.md,
+// upper-limb model): body frame at the shoulder centre, x forward, y left, z up; three shoulder
 // joints and the elbow; right arm, or the left arm mirrored in the sagittal plane.
 #pragma once
 
