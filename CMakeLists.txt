@@ -1,8 +1,7 @@
 cmake_minimum_required(VERSION 3.25)
-project(csef VERSION 0.1.0 LANGUAGES C CXX
+project(csef VERSION 0.1.0 LANGUAGES CXX
         DESCRIPTION "Configuration Space Ergonomic Fields: offline baker and real-time runtime")
 
-# C is enabled only because FindHDF5 probes the HDF5 C compiler wrapper.
 # Everything is C++20; no compiler extensions so the code stays portable to clang.
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -11,25 +10,54 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 # Shared libraries, so that HDF5, OctoMap and OpenMP stay private link dependencies of the
 # libraries that use them and never reach a consumer of csef::runtime.
 option(BUILD_SHARED_LIBS "Build shared libraries" ON)
+include(GNUInstallDirs)  # before the rpath, which names CMAKE_INSTALL_LIBDIR
 set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}" CACHE STRING "")
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
-option(CSEF_BUILD_TESTS "Build the Catch2 test suite" ON)
-option(CSEF_BUILD_BENCH "Build the benchmarks" ON)
+# ---- which parts to build (docs/architecture.md, "Building parts of csef"). Each part
+# needs the ones below it; a part whose prerequisites are off is off too (and says so), so
+# `-DCSEF_BUILD_FIELDS=OFF -DCSEF_BUILD_FORMATS=OFF` leaves the runtime alone, with Eigen as
+# its only dependency.
+include(CMakeDependentOption)
+option(CSEF_BUILD_FIELDS "Build csef::fields (models, regions, CSEF, TSEF, RULA; Eigen only)" ON)
+option(CSEF_BUILD_FORMATS "Build csef::formats (HDF5 and OctoMap files; needs HDF5, OctoMap)" ON)
+cmake_dependent_option(CSEF_BUILD_BAKER "Build csef::baker (needs fields and OpenMP)" ON
+                       "CSEF_BUILD_FIELDS" OFF)
+cmake_dependent_option(CSEF_BUILD_APPS "Build the csef tool (needs baker, formats, Boost)" ON
+                       "CSEF_BUILD_BAKER;CSEF_BUILD_FORMATS" OFF)
+option(CSEF_BUILD_TESTS "Build the Catch2 test suite of the parts that are built" ON)
+option(CSEF_BUILD_BENCH "Build the benchmarks of the parts that are built" ON)
+cmake_dependent_option(CSEF_BUILD_EXAMPLES "Build examples/ (and run them as tests)" ON
+                       "CSEF_BUILD_BAKER;CSEF_BUILD_FORMATS" OFF)
 option(CSEF_WERROR "Treat warnings as errors" OFF)
 set(CSEF_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined")
 
-include(GNUInstallDirs)
 include(cmake/csef_warnings.cmake)
 
+# Only what the chosen parts need is looked for: the runtime (and fields) need Eigen alone.
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-find_package(OpenMP REQUIRED COMPONENTS CXX)
-find_package(HDF5 REQUIRED COMPONENTS C HL)
-find_package(octomap REQUIRED)
-find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
+if(CSEF_BUILD_FORMATS)
+  enable_language(C)  # FindHDF5 probes the HDF5 C compiler wrapper
+  find_package(HDF5 REQUIRED COMPONENTS C HL)
+  find_package(octomap REQUIRED)
+endif()
+if(CSEF_BUILD_BAKER)
+  find_package(OpenMP REQUIRED COMPONENTS CXX)
+endif()
+if(CSEF_BUILD_APPS)
+  find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
+endif()
+set(_parts runtime)
+foreach(_part FIELDS BAKER FORMATS APPS TESTS BENCH EXAMPLES)
+  if(CSEF_BUILD_${_part})
+    string(TOLOWER ${_part} _name)
+    list(APPEND _parts ${_name})
+  endif()
+endforeach()
+message(STATUS "csef ${PROJECT_VERSION}: building ${_parts}")
 
 if(CSEF_SANITIZE)
   # -O1: Eigen at -O0 runs 50-100x slower than optimised, which would make the sanitizer
@@ -41,20 +69,35 @@ if(CSEF_SANITIZE)
 endif()
 
 add_subdirectory(runtime)
-add_subdirectory(fields)
-add_subdirectory(baker)
-add_subdirectory(formats)
-add_subdirectory(apps)
+if(CSEF_BUILD_FIELDS)
+  add_subdirectory(fields)
+endif()
+if(CSEF_BUILD_BAKER)
+  add_subdirectory(baker)
+endif()
+if(CSEF_BUILD_FORMATS)
+  add_subdirectory(formats)
+endif()
+if(CSEF_BUILD_APPS)
+  add_subdirectory(apps)
+endif()
 
-if(CSEF_BUILD_TESTS)
+if(CSEF_BUILD_TESTS OR CSEF_BUILD_EXAMPLES)
   enable_testing()
+endif()
+if(CSEF_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 if(CSEF_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+if(CSEF_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
 
 # ---- installed CMake package: find_package(csef) gives csef::runtime, csef::formats, ...
+# The config file learns the installed components from the exported targets, so one
+# csefConfig.cmake serves a runtime-only install and a full one.
 include(CMakePackageConfigHelpers)
 install(EXPORT csefTargets NAMESPACE csef:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/csef)
 configure_package_config_file(cmake/csefConfig.cmake.in

@@ -18,11 +18,13 @@ target_sources(csef_baker PRIVATE
 set_target_properties(csef_baker PROPERTIES EXPORT_NAME baker OUTPUT_NAME csef_baker)
 target_include_directories(csef_baker PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)  # internal headers
 target_link_libraries(csef_baker PUBLIC csef_fields csef_runtime PRIVATE OpenMP::OpenMP_CXX)
 csef_target_warnings(csef_baker)
 install(TARGETS csef_baker EXPORT csefTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+# Only include/ is public; src/*.hpp are internal and never installed.
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp")

@@ -15,14 +15,16 @@ add_library(csef::fields ALIAS csef_fields)
 set_target_properties(csef_fields PROPERTIES EXPORT_NAME fields OUTPUT_NAME csef_fields)
 target_include_directories(csef_fields PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)  # internal headers
 target_link_libraries(csef_fields PUBLIC Eigen3::Eigen)
 csef_target_warnings(csef_fields)
 install(TARGETS csef_fields EXPORT csefTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+# Only include/ is public; src/*.hpp are internal and never installed.
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp")
 # RULA assessor and its differentiable surrogate (Result<T> comes from csef::runtime's
 # header-only result.hpp).
 target_sources(csef_fields PRIVATE

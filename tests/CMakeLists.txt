@@ -13,14 +13,23 @@ function(csef_add_test name)
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE csef_catch_main ${ARG_LIBS})
   target_compile_definitions(${name} PRIVATE CSEF_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                                             CSEF_BINARY_DIR="${PROJECT_BINARY_DIR}")
+                                             CSEF_BINARY_DIR="${PROJECT_BINARY_DIR}"
+                                             CSEF_PROJECT_VERSION="${PROJECT_VERSION}")
   csef_target_warnings(${name})
   catch_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES TIMEOUT 600)
 endfunction()
 
+# The tests of the parts that are built (CSEF_BUILD_*). The baker's and the tool's tests
+# bake through the tool's library, so they need the full build.
 add_subdirectory(runtime)
-add_subdirectory(fields)
-add_subdirectory(baker)
-add_subdirectory(formats)
-add_subdirectory(apps)
+if(CSEF_BUILD_FIELDS)
+  add_subdirectory(fields)
+endif()
+if(CSEF_BUILD_FORMATS)
+  add_subdirectory(formats)
+endif()
+if(CSEF_BUILD_APPS)
+  add_subdirectory(baker)
+  add_subdirectory(apps)
+endif()
 add_subdirectory(install)

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <string>
 
-#include "csef/baker/distance_transform_passes.hpp"
+#include "distance_transform_passes.hpp"
 
 namespace csef::baker {
 

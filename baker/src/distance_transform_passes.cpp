@@ -1,4 +1,4 @@
-#include "csef/baker/distance_transform_passes.hpp"
+#include "distance_transform_passes.hpp"
 
 #include <omp.h>
 

@@ -10,8 +10,8 @@
 #include <string>
 
 #include "csef/baker/distance_transform_1d.hpp"
-#include "csef/baker/distance_transform_passes.hpp"
 #include "csef/baker/parallel_nodes.hpp"
+#include "distance_transform_passes.hpp"
 
 namespace csef::baker {
 

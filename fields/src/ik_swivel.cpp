@@ -7,7 +7,7 @@
 
 #include <Eigen/Geometry>
 
-#include "csef/fields/ik_line_search.hpp"
+#include "ik_line_search.hpp"
 
 namespace csef::fields {
 namespace {

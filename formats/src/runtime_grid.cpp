@@ -6,8 +6,6 @@
 
 namespace csef::formats {
 
-static_assert(kMaxAxes == runtime::kMaxDim, "file and runtime dimension limits must agree");
-
 Result<runtime::AnyGrid> to_runtime_grid(const FieldFile& field) {
   try {
     if (field.value.components != 1) {

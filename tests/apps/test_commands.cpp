@@ -138,3 +138,9 @@ TEST_CASE("--help everywhere") {
   CHECK(top.code == 0);
   CHECK(top.out.find("commands:") != std::string::npos);
 }
+
+TEST_CASE("version: csef --version prints the version of project()") {
+  auto r = csef_run({"--version"});
+  REQUIRE(r.code == 0);
+  CHECK(r.out == std::string("csef ") + CSEF_PROJECT_VERSION + "\n");
+}

@@ -2,6 +2,7 @@
 #include <string>
 
 #include "csef/cli/commands.hpp"
+#include "csef/runtime/version.hpp"
 
 namespace csef::cli {
 
@@ -32,7 +33,7 @@ int run_main(int argc, const char* const* argv, std::istream& in, std::ostream& 
     return kExitOk;
   }
   if (command == "--version") {
-    out << "csef 0.1.0\n";
+    out << "csef " << kVersion << "\n";
     return kExitOk;
   }
   const Args args(argv + 2, argv + argc);

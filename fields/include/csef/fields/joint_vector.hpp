@@ -6,9 +6,12 @@
 
 #include <Eigen/Core>
 
+#include "csef/runtime/max_dim.hpp"
+
 namespace csef::fields {
 
-inline constexpr int kMaxDof = 7;
+/// Joint count limit: the runtime's, so that every joint space can be baked and loaded.
+inline constexpr int kMaxDof = runtime::kMaxDim;
 
 /// A joint-space vector (rad for angles), 1..7 entries, no heap allocation.
 using JointVector = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kMaxDof, 1>;

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "csef/runtime/axis.hpp"
+#include "csef/runtime/max_dim.hpp"
 #include "csef/runtime/result.hpp"
 
 namespace csef::formats {
@@ -19,8 +20,8 @@ namespace csef::formats {
 inline constexpr std::int64_t kSchemaVersion = 1;
 /// Value of the root attribute "csef_schema".
 inline constexpr const char* kSchemaName = "csef-field";
-/// Axis count limit of a field file (equal to runtime::kMaxDim).
-inline constexpr int kMaxAxes = 7;
+/// Axis count limit of a field file: the runtime's, so that every file loads into a grid.
+inline constexpr int kMaxAxes = runtime::kMaxDim;
 
 /// One grid axis with its CF description. Becomes a 1-D float64 coordinate dataset named
 /// `name`, attached to every layer as an HDF5 dimension scale.

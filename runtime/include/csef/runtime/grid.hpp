@@ -20,12 +20,11 @@
 #include <Eigen/Core>
 
 #include "csef/runtime/axis.hpp"
+#include "csef/runtime/max_dim.hpp"
 #include "csef/runtime/result.hpp"
 #include "csef/runtime/status.hpp"
 
 namespace csef::runtime {
-
-inline constexpr int kMaxDim = 7;
 
 enum class Interpolation : std::uint8_t {
   Multilinear = 0,   ///< C0; value and gradient from the 2^D cell corners

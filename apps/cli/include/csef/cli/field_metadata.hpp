@@ -7,11 +7,12 @@
 #include "csef/cli/bake_config.hpp"
 #include "csef/fields/csef.hpp"
 #include "csef/formats/field_file.hpp"
+#include "csef/runtime/version.hpp"
 
 namespace csef::cli {
 
-/// Tool version written into every file.
-inline constexpr const char* kToolVersion = "0.1.0";
+/// Tool version written into every file: project()'s, from csef/runtime/version.hpp.
+inline constexpr const char* kToolVersion = csef::kVersion;
 
 /// What one bake of a config actually used (per arm; q_opt may come from the assessor).
 struct BakeDescription {
