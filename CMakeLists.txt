@@ -30,6 +30,14 @@ find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(HDF5 REQUIRED COMPONENTS C HL)
 find_package(octomap REQUIRED)
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
+# NLopt (Debian libnlopt-cxx-dev 2.7.1): SLSQP for the planner's constrained problems. Its C++
+# header wraps the C library, so linking either exported target is enough.
+find_package(NLopt 2.7 REQUIRED CONFIG)
+if(TARGET NLopt::nlopt_cxx)
+  set(CSEF_NLOPT_TARGET NLopt::nlopt_cxx)
+else()
+  set(CSEF_NLOPT_TARGET NLopt::nlopt)
+endif()
 
 if(CSEF_SANITIZE)
   # -O1: Eigen at -O0 runs 50-100x slower than optimised, which would make the sanitizer
@@ -44,6 +52,7 @@ add_subdirectory(runtime)
 add_subdirectory(fields)
 add_subdirectory(baker)
 add_subdirectory(formats)
+add_subdirectory(planner)
 add_subdirectory(apps)
 
 if(CSEF_BUILD_TESTS)

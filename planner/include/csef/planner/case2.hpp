@@ -1,0 +1,82 @@
+// Case 2 (paper section IV-A, a target point p): first the target posture
+//   q_d = argmin f_e(q) s.t. p0 + FK(q) = p, q in Omega_0
+// (the TSEF problem at p: from a baked TSEF's q* layer when given, refined locally on the
+// self-motion set of p; otherwise the exact per-point solver fields::TsefSolver), then the
+// paper's potential field on the baked CSEF (section V-A):
+//   d = w_goal (q_d - q)/|q_d - q| - w_grad s(q) grad f_e/|grad f_e| + w_noise xi,
+//   q <- clamp_Omega0(q + min(a, |q_d - q|) d/|d|),
+// with s(q) = min(1, |q_d - q| / goal_radius) fading the ergonomic push out at the goal
+// and xi a seeded random unit vector; until |p0 + FK(q) - p| <= tol_m and |q - q_d| <=
+// tol_rad. With w_goal > w_grad + w_noise every step makes progress towards q_d (see
+// docs/planner.md), so the loop cannot cycle.
+//
+//   fields::TsefSolver ik(fields::paper_planar2_tsef());   // build once
+//   planner::Plan plan = planner::plan_case2(grid, ik, q0, p, {});
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "csef/fields/joint_vector.hpp"
+#include "csef/fields/tsef.hpp"
+#include "csef/fields/tsef_gradient.hpp"
+#include "csef/planner/plan.hpp"
+#include "csef/runtime/grid.hpp"
+
+namespace csef::planner {
+
+/// Potential-field weights and step, shared by plan_case2 and OnlinePlanner.
+struct PotentialOptions {
+  double w_goal = 1.0;       ///< weight of the unit direction to q_d
+  double w_grad = 0.5;       ///< weight of the unit negative CSEF gradient
+  double w_noise = 0.05;     ///< weight of the seeded random unit perturbation
+  double goal_radius = 0.2;  ///< rad: the gradient term fades out linearly inside it
+  double step = 0.01;        ///< a: step length (rad), > 0
+  std::uint64_t seed = 1;    ///< perturbation seed (same seed, same path)
+};
+
+struct Case2Options {
+  PotentialOptions potential;
+  double tol_m = 1e-4;         ///< |p0 + FK(q) - p| goal tolerance (m)
+  double tol_rad = 1e-3;       ///< |q - q_d| goal tolerance (rad)
+  int max_iterations = 20000;  ///< step cap, >= 1
+};
+
+/// A baked TSEF's q* layer (the ergonomic IK projection), one grid per joint over the task
+/// axes (m, task frame), values in rad. Built by the caller from the file (formats/), so
+/// that this header needs no HDF5. `reachable` (same axes) is 1 where F_e < penalty.
+template <int T>
+struct BakedQStar {
+  std::vector<runtime::Grid<T>> joints;  ///< dof grids: q*_i(p) (rad)
+  runtime::Grid<T> value;                ///< F_e(p) (weighted rad), the penalty if unreachable
+  double penalty = fields::kDefaultTsefPenalty;
+};
+
+/// q_d for target p (m, task frame). With `baked`: the nearest node's q* (its IK branch),
+/// then a local solve on FK^-1(p) from it (closed form per branch for the planar arm,
+/// NLopt SLSQP for the upper limb); without: ik.solve(p). InvalidInput / Unreachable on
+/// failure. The model type must be the one in ik.definition().
+Result<fields::JointVector> target_posture(const fields::TsefSolver& ik,
+                                           const fields::TaskVector& p,
+                                           const BakedQStar<2>* baked = nullptr);
+Result<fields::JointVector> target_posture(const fields::TsefSolver& ik,
+                                           const fields::TaskVector& p, const BakedQStar<3>* baked);
+
+/// Case 2 from q0 (rad) to target p (m, task frame) on the baked CSEF `field` (axes = the
+/// model's joints, rad). The model, p0 and Omega_0 come from ik.definition(). Never throws.
+Plan plan_case2(const runtime::Grid<2>& field, const fields::TsefSolver& ik,
+                const fields::JointVector& q0, const fields::TaskVector& p,
+                const Case2Options& options = {}, const BakedQStar<2>* baked = nullptr);
+Plan plan_case2(const runtime::Grid<4>& field, const fields::TsefSolver& ik,
+                const fields::JointVector& q0, const fields::TaskVector& p,
+                const Case2Options& options = {}, const BakedQStar<3>* baked = nullptr);
+
+/// The potential-field walk from q0 to a known q_d (rad) alone (Case 2 without the IK).
+Plan plan_to_posture(const runtime::Grid<2>& field, const fields::PlanarArm2& arm,
+                     const fields::TaskVector& p0, const fields::JointVector& q0,
+                     const fields::JointVector& q_d, const Case2Options& options = {});
+Plan plan_to_posture(const runtime::Grid<4>& field, const fields::UpperLimb4& arm,
+                     const fields::TaskVector& p0, const fields::JointVector& q0,
+                     const fields::JointVector& q_d, const Case2Options& options = {});
+
+}  // namespace csef::planner

@@ -1,0 +1,43 @@
+// The TSEF task-space baseline (the paper's comparison, after Merikh Nejadasl et al., IJRR
+// 43(12), 2024): A* over the baked TSEF's voxels (grid_astar.hpp) from the voxel of the
+// human's hand to the voxel of the target; the posture at each waypoint is the voxel's
+// stored q* (its IK branch), and the last waypoint is the target itself with the follower's
+// IK from there (closest_ik.hpp). The plan's f_e is F_e of the voxels (the field this
+// planner plans on); metrics.hpp evaluates the postures with the analytic CSEF.
+//
+// Its failures are reported, never hidden: no path (NoPath), the expansion cap
+// (MaxIterations), and joint-space jumps where consecutive waypoints take different IK
+// branches or move more than jump_rad (flagged in plan.branch_jumps, status BranchJump;
+// the path is not smoothed).
+#pragma once
+
+#include <Eigen/Core>
+
+#include "csef/fields/planar_arm.hpp"
+#include "csef/fields/upper_limb.hpp"
+#include "csef/planner/grid_astar.hpp"
+#include "csef/planner/plan.hpp"
+#include "csef/planner/tsef_graph.hpp"
+
+namespace csef::planner {
+
+struct TsefPlannerOptions {
+  AstarOptions search;       ///< lambda and the expansion cap
+  double jump_rad = 0.5;     ///< rad, > 0: a single-step change above this (max norm) is a jump
+  int swivel_samples = 128;  ///< upper limb: swivel sweep of the last waypoint's IK (16..1024)
+};
+
+/// Plans from posture q0 (rad) to `target` (m, task frame; p0 the shoulder origin in the
+/// task frame, which the graph's axes share). The graph must pass validate() and match the
+/// model's dof. Status: Reached, BranchJump, NoPath, MaxIterations, Unreachable (the target's
+/// voxel or the target itself is out of reach), InvalidInput (NaN, q0 outside Omega_0, bad
+/// options, an invalid or mismatched graph). plan.iterations = A* expansions. `search` is
+/// reused between calls (one per thread).
+Plan plan_tsef(const TsefGraph& graph, AstarSearch& search, const fields::PlanarArm2& arm,
+               const Eigen::Vector2d& p0, const Eigen::Vector2d& q0, const Eigen::Vector2d& target,
+               const TsefPlannerOptions& options = {});
+Plan plan_tsef(const TsefGraph& graph, AstarSearch& search, const fields::UpperLimb4& arm,
+               const Eigen::Vector3d& p0, const Eigen::Vector4d& q0, const Eigen::Vector3d& target,
+               const TsefPlannerOptions& options = {});
+
+}  // namespace csef::planner

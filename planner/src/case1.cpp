@@ -1,0 +1,117 @@
+#include "csef/planner/case1.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "plan_builder.hpp"
+
+namespace csef::planner {
+namespace detail {
+
+std::string format_vector(const fields::JointVector& v) {
+  std::ostringstream s;
+  s << '(';
+  for (Eigen::Index i = 0; i < v.size(); ++i) s << (i ? ", " : "") << v[i];
+  s << ')';
+  return s.str();
+}
+
+}  // namespace detail
+
+namespace {
+
+// A step that lowers f_e by less than this (weighted rad) is no progress; kStallSteps of
+// those in a row mean the flow has stalled (a joint limit, a ridge, a flat cell).
+constexpr double kProgress = 1e-12;
+constexpr int kStallSteps = 50;
+
+template <class Model>
+Plan case1(const runtime::Grid<Arm<Model>::kDof>& field, const Model& arm,
+           const fields::TaskVector& p0_in, const fields::JointVector& q0_in,
+           const Case1Options& o) {
+  using A = Arm<Model>;
+  constexpr int D = A::kDof;
+  typename A::Task p0;
+  const bool p0_ok = detail::read_p0<A::kTaskDim>(p0_in, p0);
+  detail::PlanBuilder<Model> b("csef_case1", arm, p0_ok ? p0 : A::Task::Zero());
+  if (!p0_ok)
+    return b.finish(PlanStatus::InvalidInput, 0, "case 1: p0 must have task_dim finite entries");
+  if (const std::string e = detail::check_field(field); !e.empty()) {
+    return b.finish(PlanStatus::InvalidInput, 0, "case 1: " + e);
+  }
+  if (q0_in.size() != D || !q0_in.allFinite()) {
+    return b.finish(PlanStatus::InvalidInput, 0,
+                    "case 1: start posture q0 " + detail::format_vector(q0_in) + " must have " +
+                        std::to_string(D) + " finite entries (rad)");
+  }
+  typename A::Joints w = A::Joints::Ones();
+  if (o.weights.size() != 0) {
+    if (o.weights.size() != D || !o.weights.allFinite() || (o.weights.array() <= 0.0).any()) {
+      return b.finish(PlanStatus::InvalidInput, 0,
+                      "case 1: weights " + detail::format_vector(o.weights) + " must be " +
+                          std::to_string(D) + " positive numbers");
+    }
+    w = o.weights;
+  }
+  if (!(o.step > 0.0) || !std::isfinite(o.step) || !(o.tolerance >= 0.0) ||
+      !std::isfinite(o.tolerance) || o.max_iterations < 1) {
+    return b.finish(PlanStatus::InvalidInput, 0,
+                    "case 1: step " + std::to_string(o.step) + " must be > 0, tolerance " +
+                        std::to_string(o.tolerance) + " >= 0, max_iterations " +
+                        std::to_string(o.max_iterations) + " >= 1");
+  }
+  const typename A::Joints lo = lower_limits(arm);
+  const typename A::Joints hi = upper_limits(arm);
+  typename A::Joints q = typename A::Joints(q0_in).cwiseMax(lo).cwiseMin(hi);
+  const typename A::Joints w_inv = w.cwiseInverse();
+
+  runtime::Sample<D> s = field.sample(q);
+  b.add(q, s.value);
+  double best = s.value;
+  int stalled = 0;
+  for (int it = 0; it < o.max_iterations; ++it) {
+    if (s.value <= o.tolerance) return b.finish(PlanStatus::Reached, it);
+    // W^-1 grad f_e is the gradient in u = W q, of unit norm for the exact CSEF; normalise
+    // it anyway (the interpolated gradient is only close to unit) so |W dq| = a exactly.
+    const typename A::Joints g_u = w_inv.cwiseProduct(s.gradient);
+    const double g_norm = g_u.norm();
+    if (!(g_norm > 1e-12)) {
+      return b.finish(PlanStatus::Stuck, it,
+                      "case 1: zero CSEF gradient at f_e = " + std::to_string(s.value));
+    }
+    // Never step further than the remaining distance f_e (in the W metric), so the flow
+    // lands on the boundary of Omega instead of overshooting into it by up to a.
+    const double a = std::min(o.step, s.value);
+    q = (q - a * w_inv.cwiseProduct(g_u / g_norm)).cwiseMax(lo).cwiseMin(hi);
+    s = field.sample(q);
+    b.add(q, s.value);
+    if (s.value < best - kProgress) {
+      best = s.value;
+      stalled = 0;
+    } else if (++stalled >= kStallSteps) {
+      return b.finish(PlanStatus::Stuck, it + 1,
+                      "case 1: f_e stalled at " + std::to_string(s.value) +
+                          " (a joint limit or a ridge of the field)");
+    }
+  }
+  if (s.value <= o.tolerance) return b.finish(PlanStatus::Reached, o.max_iterations);
+  return b.finish(PlanStatus::MaxIterations, o.max_iterations,
+                  "case 1: " + std::to_string(o.max_iterations) +
+                      " steps without f_e <= " + std::to_string(o.tolerance));
+}
+
+}  // namespace
+
+Plan plan_case1(const runtime::Grid<2>& field, const fields::PlanarArm2& arm,
+                const fields::TaskVector& p0, const fields::JointVector& q0,
+                const Case1Options& options) {
+  return case1(field, arm, p0, q0, options);
+}
+
+Plan plan_case1(const runtime::Grid<4>& field, const fields::UpperLimb4& arm,
+                const fields::TaskVector& p0, const fields::JointVector& q0,
+                const Case1Options& options) {
+  return case1(field, arm, p0, q0, options);
+}
+
+}  // namespace csef::planner

@@ -1,0 +1,75 @@
+#include "csef/planner/plan.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace csef::planner {
+
+const char* to_string(PlanStatus status) noexcept {
+  switch (status) {
+    case PlanStatus::Reached:
+      return "reached";
+    case PlanStatus::MaxIterations:
+      return "max_iterations";
+    case PlanStatus::Stuck:
+      return "stuck";
+    case PlanStatus::Unreachable:
+      return "unreachable";
+    case PlanStatus::InvalidInput:
+      return "invalid_input";
+    case PlanStatus::NoPath:
+      return "no_path";
+    case PlanStatus::BranchJump:
+      return "branch_jump";
+    case PlanStatus::Infeasible:
+      return "infeasible";
+  }
+  return "unknown";
+}
+
+double min_jerk_phase(double tau) noexcept {
+  const double t = std::clamp(tau, 0.0, 1.0);
+  return t * t * t * (10.0 + t * (-15.0 + 6.0 * t));
+}
+
+double min_jerk_phase_inverse(double s) noexcept {
+  if (!(s > 0.0)) return 0.0;  // also NaN
+  if (s >= 1.0) return 1.0;
+  double lo = 0.0;
+  double hi = 1.0;
+  // 60 halvings take the bracket below 1e-18: past double resolution on [0, 1].
+  for (int i = 0; i < 60 && hi - lo > 1e-15; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (min_jerk_phase(mid) < s ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+bool time_parametrise(Plan& plan, const TimingOptions& options) {
+  plan.time.clear();
+  if (!(options.max_joint_speed > 0.0) || !std::isfinite(options.max_joint_speed) ||
+      !(options.min_duration >= 0.0) || !std::isfinite(options.min_duration)) {
+    return false;
+  }
+  const std::size_t n = plan.q.size();
+  if (n == 0) return true;
+  // Cumulative joint-space arc length (Euclidean, rad).
+  std::vector<double> s(n, 0.0);
+  for (std::size_t k = 1; k < n; ++k) s[k] = s[k - 1] + (plan.q[k] - plan.q[k - 1]).norm();
+  const double length = s.back();
+  // Peak of d/dt [L phase(t/T)] is L * 15/8 / T (at tau = 1/2).
+  const double duration = std::max(options.min_duration, 1.875 * length / options.max_joint_speed);
+  plan.time.resize(n, 0.0);
+  if (length <= 0.0) {
+    if (n > 1) plan.time.back() = duration;
+    return true;
+  }
+  for (std::size_t k = 0; k < n; ++k) {
+    plan.time[k] = duration * min_jerk_phase_inverse(s[k] / length);
+  }
+  plan.time.front() = 0.0;
+  plan.time.back() = duration;
+  return true;
+}
+
+}  // namespace csef::planner

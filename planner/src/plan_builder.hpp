@@ -1,0 +1,70 @@
+// Internal: shared pieces of the single-arm planners -- input checks, waypoint recording
+// (q, hand = p0 + FK(q), f_e from the baked field) and the wall clock.
+#pragma once
+
+#include <chrono>
+#include <string>
+
+#include "csef/planner/arm.hpp"
+#include "csef/planner/plan.hpp"
+#include "csef/runtime/grid.hpp"
+
+namespace csef::planner::detail {
+
+template <class Model>
+class PlanBuilder {
+ public:
+  using A = Arm<Model>;
+  static constexpr int D = A::kDof;
+
+  PlanBuilder(const char* name, const Model& arm, const typename A::Task& p0)
+      : arm_(arm), p0_(p0), start_(std::chrono::steady_clock::now()) {
+    plan_.planner = name;
+  }
+
+  void add(const typename A::Joints& q, double f_e) {
+    plan_.q.push_back(to_joint_vector(q));
+    plan_.hand.push_back(to_task_vector<A::kTaskDim>(p0_ + A::fk(arm_, q)));
+    plan_.f_e.push_back(f_e);
+  }
+
+  Plan finish(PlanStatus status, int iterations, std::string message = {}) {
+    plan_.status = status;
+    plan_.iterations = iterations;
+    plan_.message = std::move(message);
+    plan_.wall_time_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    return std::move(plan_);
+  }
+
+  Plan& plan() { return plan_; }
+
+ private:
+  const Model& arm_;
+  typename A::Task p0_;
+  std::chrono::steady_clock::time_point start_;
+  Plan plan_;
+};
+
+/// p0 (m): task_dim entries, or empty for the origin; false for anything else.
+template <int T>
+bool read_p0(const fields::TaskVector& p0, Eigen::Matrix<double, T, 1>& out) {
+  if (p0.size() == 0) {
+    out.setZero();
+    return true;
+  }
+  if (p0.size() != T || !p0.allFinite()) return false;
+  out = p0;
+  return true;
+}
+
+/// Checks that a baked CSEF covers the model's joints: one axis per joint (rad).
+template <int D>
+std::string check_field(const runtime::Grid<D>& field) {
+  if (field.empty()) return "the baked CSEF grid is empty";
+  return {};
+}
+
+std::string format_vector(const fields::JointVector& v);
+
+}  // namespace csef::planner::detail

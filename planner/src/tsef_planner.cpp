@@ -1,0 +1,105 @@
+#include "csef/planner/tsef_planner.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <string>
+
+#include "csef/planner/arm.hpp"
+#include "csef/planner/closest_ik.hpp"
+
+namespace csef::planner {
+
+namespace {
+
+template <class Model>
+Plan tsef(const TsefGraph& g, AstarSearch& search, const Model& arm,
+          const typename Arm<Model>::Task& p0, const typename Arm<Model>::Joints& q0,
+          const typename Arm<Model>::Task& target, const TsefPlannerOptions& o) {
+  using A = Arm<Model>;
+  using Joints = typename A::Joints;
+  using Task = typename A::Task;
+  const auto start_clock = std::chrono::steady_clock::now();
+  Plan plan;
+  plan.planner = "tsef_astar";
+  auto finish = [&](PlanStatus s, std::string why) {
+    plan.status = s;
+    plan.message = std::move(why);
+    plan.wall_time_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start_clock).count();
+    return plan;
+  };
+  if (!q0.allFinite() || !target.allFinite() || !p0.allFinite())
+    return finish(PlanStatus::InvalidInput, "start posture, target or p0 has NaN/inf");
+  if (!(o.jump_rad > 0.0) || !(o.search.lambda >= 0.0) || !std::isfinite(o.search.lambda))
+    return finish(PlanStatus::InvalidInput, "tsef options: need jump_rad > 0 and lambda >= 0");
+  if (const std::string e = validate(g); !e.empty()) return finish(PlanStatus::InvalidInput, e);
+  if (g.dof != A::kDof || g.dim() != A::kTaskDim)
+    return finish(PlanStatus::InvalidInput,
+                  "TSEF graph has " + std::to_string(g.dim()) + " axes and " +
+                      std::to_string(g.dof) + " joints, the arm " + std::to_string(A::kTaskDim) +
+                      " and " + std::to_string(A::kDof));
+  const Joints lo = lower_limits(arm), hi = upper_limits(arm);
+  if ((q0.array() < lo.array() - 1e-9).any() || (q0.array() > hi.array() + 1e-9).any())
+    return finish(PlanStatus::InvalidInput, "start posture is outside the joint limits");
+  const ClosestIk<Model> ik(arm, o.swivel_samples);
+  const Task x0 = p0 + A::fk(arm, q0);
+  const std::size_t s = g.nearest(to_task_vector(x0));
+  const std::size_t e = g.nearest(to_task_vector(target));
+  if (!ik(target - p0, q0).found || !g.reachable[e])
+    return finish(PlanStatus::Unreachable, "the target is out of reach");
+  if (!g.reachable[s])
+    return finish(PlanStatus::NoPath, "the start hand position's voxel is marked unreachable");
+
+  const AstarResult r = search.run(g, s, e, o.search);
+  plan.iterations = static_cast<int>(r.expansions);
+  if (r.status == AstarStatus::MaxExpansions)
+    return finish(PlanStatus::MaxIterations,
+                  "A* hit the expansion cap of " + std::to_string(o.search.max_expansions));
+  if (r.status == AstarStatus::NoPath)
+    return finish(PlanStatus::NoPath, "no path over the reachable voxels");
+  if (r.status != AstarStatus::Found) return finish(PlanStatus::InvalidInput, "A* input");
+
+  plan.q.reserve(r.path.size() + 2);
+  auto push = [&](const Joints& q, double fe) {
+    const int k = static_cast<int>(plan.q.size());
+    if (k > 0) {
+      const Joints prev = plan.q.back().template head<A::kDof>();
+      if (ClosestIk<Model>::branch_of(q) != ClosestIk<Model>::branch_of(prev) ||
+          (q - prev).cwiseAbs().maxCoeff() > o.jump_rad)
+        plan.branch_jumps.push_back(k);
+    }
+    plan.q.push_back(to_joint_vector(q));
+    plan.hand.push_back(to_task_vector(Task(p0 + A::fk(arm, q))));
+    plan.f_e.push_back(fe);
+  };
+  // The human starts where they are; the first voxel's q* may already be another branch.
+  push(q0, g.value[s]);
+  for (const std::size_t v : r.path) push(g.q(v).template head<A::kDof>(), g.value[v]);
+  // The target itself, from the last voxel's posture.
+  const IkChoice<A::kDof> last = ik(target - p0, plan.q.back().template head<A::kDof>());
+  if (last.found) push(last.q, g.value[e]);
+  if (!time_parametrise(plan, {}))
+    return finish(PlanStatus::InvalidInput, "time parametrisation failed");
+  if (!plan.branch_jumps.empty())
+    return finish(PlanStatus::BranchJump,
+                  std::to_string(plan.branch_jumps.size()) +
+                      " joint-space jump(s) between voxel postures, the first at waypoint " +
+                      std::to_string(plan.branch_jumps.front()));
+  return finish(PlanStatus::Reached, "");
+}
+
+}  // namespace
+
+Plan plan_tsef(const TsefGraph& graph, AstarSearch& search, const fields::PlanarArm2& arm,
+               const Eigen::Vector2d& p0, const Eigen::Vector2d& q0, const Eigen::Vector2d& target,
+               const TsefPlannerOptions& options) {
+  return tsef(graph, search, arm, p0, q0, target, options);
+}
+
+Plan plan_tsef(const TsefGraph& graph, AstarSearch& search, const fields::UpperLimb4& arm,
+               const Eigen::Vector3d& p0, const Eigen::Vector4d& q0, const Eigen::Vector3d& target,
+               const TsefPlannerOptions& options) {
+  return tsef(graph, search, arm, p0, q0, target, options);
+}
+
+}  // namespace csef::planner
