@@ -34,10 +34,10 @@ Plan tsef(const TsefGraph& g, AstarSearch& search, const Model& arm,
     return finish(PlanStatus::InvalidInput, "tsef options: need jump_rad > 0 and lambda >= 0");
   if (const std::string e = validate(g); !e.empty()) return finish(PlanStatus::InvalidInput, e);
   if (g.dof != A::kDof || g.dim() != A::kTaskDim)
-    return finish(PlanStatus::InvalidInput,
-                  "TSEF graph has " + std::to_string(g.dim()) + " axes and " +
-                      std::to_string(g.dof) + " joints, the arm " + std::to_string(A::kTaskDim) +
-                      " and " + std::to_string(A::kDof));
+    return finish(PlanStatus::InvalidInput, "TSEF graph has " + std::to_string(g.dim()) +
+                                                " axes and " + std::to_string(g.dof) +
+                                                " joints, the arm " + std::to_string(A::kTaskDim) +
+                                                " and " + std::to_string(A::kDof));
   const Joints lo = lower_limits(arm), hi = upper_limits(arm);
   if ((q0.array() < lo.array() - 1e-9).any() || (q0.array() > hi.array() + 1e-9).any())
     return finish(PlanStatus::InvalidInput, "start posture is outside the joint limits");
