@@ -14,6 +14,7 @@
 //   planner::Plan plan = planner::plan_case2(grid, ik, q0, p, {});
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -51,6 +52,15 @@ struct BakedQStar {
   runtime::Grid<T> value;                ///< F_e(p) (weighted rad), the penalty if unreachable
   double penalty = fields::kDefaultTsefPenalty;
 };
+
+/// Builds a BakedQStar from a baked TSEF's arrays: `value` (F_e per node, weighted rad) and
+/// `q_star` (dof per node, node-major, rad) on `axes` (m). Errors name the layer at fault.
+Result<BakedQStar<2>> make_baked_q_star(const std::array<runtime::Axis, 2>& axes,
+                                        std::vector<float> value, const std::vector<float>& q_star,
+                                        int dof, double penalty = fields::kDefaultTsefPenalty);
+Result<BakedQStar<3>> make_baked_q_star(const std::array<runtime::Axis, 3>& axes,
+                                        std::vector<float> value, const std::vector<float>& q_star,
+                                        int dof, double penalty = fields::kDefaultTsefPenalty);
 
 /// q_d for target p (m, task frame). With `baked`: the nearest node's q* (its IK branch),
 /// then a local solve on FK^-1(p) from it (closed form per branch for the planar arm,
