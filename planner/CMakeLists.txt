@@ -5,7 +5,8 @@ add_library(csef_planner
   src/plan.cpp
   src/metrics.cpp
   src/case1.cpp
-  src/case2.cpp)
+  src/case2.cpp
+  src/bimanual.cpp)
 add_library(csef::planner ALIAS csef_planner)
 set_target_properties(csef_planner PROPERTIES EXPORT_NAME planner OUTPUT_NAME csef_planner)
 target_include_directories(csef_planner PUBLIC

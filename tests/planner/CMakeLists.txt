@@ -1,5 +1,6 @@
 csef_add_test(planner_tests
   SOURCES test_plan.cpp test_metrics.cpp test_case1.cpp test_case2.cpp test_online.cpp
+    test_bimanual.cpp
   LIBS csef::planner csef::baker)
 # Replaces the global operator new/delete, so it must be an executable of its own.
 csef_add_test(planner_alloc_tests SOURCES test_online_alloc.cpp LIBS csef::planner)
