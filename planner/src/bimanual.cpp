@@ -176,9 +176,9 @@ BimanualPlan plan_bimanual(const runtime::Grid<4>& left_field, const fields::Tse
                       std::to_string(d) + " m");
   }
   // Target postures: the problem separates per arm (both targets are fixed).
-  auto tl = target_posture(left_ik, p_l, static_cast<const BakedQStar<3>*>(nullptr));
+  auto tl = target_posture(left_ik, p_l);
   if (!tl) return finish(PlanStatus::Unreachable, 0, "bimanual: left target: " + tl.error());
-  auto tr = target_posture(right_ik, p_r, static_cast<const BakedQStar<3>*>(nullptr));
+  auto tr = target_posture(right_ik, p_r);
   if (!tr) return finish(PlanStatus::Unreachable, 0, "bimanual: right target: " + tr.error());
   const J qdl = *tl, qdr = *tr;
   out.left.q_target = qdl;

@@ -333,6 +333,15 @@ Result<BakedQStar<3>> make_baked_q_star(const std::array<runtime::Axis, 3>& axes
 }
 
 Result<fields::JointVector> target_posture(const fields::TsefSolver& ik,
+                                           const fields::TaskVector& p) {
+  // The solver's model picks the task dimension; no bake either way.
+  if (std::holds_alternative<fields::UpperLimb4>(ik.definition().model)) {
+    return target_posture(ik, p, static_cast<const BakedQStar<3>*>(nullptr));
+  }
+  return target_posture(ik, p, static_cast<const BakedQStar<2>*>(nullptr));
+}
+
+Result<fields::JointVector> target_posture(const fields::TsefSolver& ik,
                                            const fields::TaskVector& p,
                                            const BakedQStar<2>* baked) {
   Target t = solve_target<fields::PlanarArm2, 2>(ik, p, baked);

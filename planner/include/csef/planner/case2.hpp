@@ -64,11 +64,12 @@ Result<BakedQStar<3>> make_baked_q_star(const std::array<runtime::Axis, 3>& axes
 
 /// q_d for target p (m, task frame). With `baked`: the nearest node's q* (its IK branch),
 /// then a local solve on FK^-1(p) from it (closed form per branch for the planar arm,
-/// NLopt SLSQP for the upper limb); without: ik.solve(p). InvalidInput / Unreachable on
+/// NLopt SLSQP for the upper limb); without (or null): ik.solve(p). InvalidInput / Unreachable on
 /// failure. The model type must be the one in ik.definition().
 Result<fields::JointVector> target_posture(const fields::TsefSolver& ik,
-                                           const fields::TaskVector& p,
-                                           const BakedQStar<2>* baked = nullptr);
+                                           const fields::TaskVector& p);
+Result<fields::JointVector> target_posture(const fields::TsefSolver& ik,
+                                           const fields::TaskVector& p, const BakedQStar<2>* baked);
 Result<fields::JointVector> target_posture(const fields::TsefSolver& ik,
                                            const fields::TaskVector& p, const BakedQStar<3>* baked);
 
