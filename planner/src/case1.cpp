@@ -66,6 +66,10 @@ Plan case1(const runtime::Grid<Arm<Model>::kDof>& field, const Model& arm,
   const typename A::Joints w_inv = w.cwiseInverse();
 
   runtime::Sample<D> s = field.sample(q);
+  // The flow moves a per step in the W metric: f_e(q0) / a steps plus the landing.
+  if (std::isfinite(s.value) && s.value > 0.0) {
+    b.reserve(static_cast<std::size_t>(std::min<double>(o.max_iterations, s.value / o.step) + 4.0));
+  }
   b.add(q, s.value);
   double best = s.value;
   int stalled = 0;

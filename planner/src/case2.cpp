@@ -234,6 +234,10 @@ Plan walk(const runtime::Grid<Arm<Model>::kDof>& field, const Model& arm,
       p_target ? typename A::Task(*p_target) : typename A::Task(p0 + A::fk(arm, q_d));
   b.plan().q_target = to_joint_vector(q_d);
   J q = J(q0_in).cwiseMax(lo).cwiseMin(hi);
+  // Each step closes at least ~0.3 a of the distance (docs/planner.md); 2 |q0 - q_d| / a
+  // waypoints cover a typical path without a reallocation.
+  b.reserve(static_cast<std::size_t>(
+      std::min<double>(o.max_iterations, 2.0 * (q - q_d).norm() / o.potential.step) + 2.0));
   detail::Rng rng(o.potential.seed);
   runtime::Sample<D> s = field.sample(q);
   b.add(q, s.value);

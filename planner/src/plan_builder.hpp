@@ -37,6 +37,13 @@ class PlanBuilder {
     return std::move(plan_);
   }
 
+  /// Room for n waypoints, so the planning loop does not reallocate as the path grows.
+  void reserve(std::size_t n) {
+    plan_.q.reserve(n);
+    plan_.hand.reserve(n);
+    plan_.f_e.reserve(n);
+  }
+
   Plan& plan() { return plan_; }
 
  private:
