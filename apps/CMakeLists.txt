@@ -17,11 +17,24 @@ add_library(csef_cli STATIC
   cli/src/cmd_slice.cpp
   cli/src/cmd_score.cpp
   cli/src/png_image.cpp
-  cli/src/run_main.cpp)
+  cli/src/run_main.cpp
+  cli/src/experiment_config.cpp
+  cli/src/plan_session.cpp
+  cli/src/path_output.cpp
+  cli/src/figure_script.cpp
+  cli/src/cmd_plan.cpp
+  cli/src/cmd_experiment.cpp)
 target_include_directories(csef_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli/include)
 target_link_libraries(csef_cli PUBLIC csef_baker csef_formats csef_fields csef_runtime
                                PRIVATE Boost::program_options)
 csef_target_warnings(csef_cli)
+# plan/experiment: the planners, plain HDF5 for the path files, and the shipped tools/ and
+# configs/ found in the source tree when not installed.
+target_link_libraries(csef_cli PUBLIC csef_planner PRIVATE ${HDF5_HL_LIBRARIES} ${HDF5_C_LIBRARIES})
+target_include_directories(csef_cli SYSTEM PRIVATE ${HDF5_INCLUDE_DIRS})
+target_compile_definitions(csef_cli PRIVATE CSEF_SOURCE_TREE="${PROJECT_SOURCE_DIR}")
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/tools/ DESTINATION ${CMAKE_INSTALL_DATADIR}/csef/tools)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/configs/ DESTINATION ${CMAKE_INSTALL_DATADIR}/csef/configs)
 
 add_executable(csef csef/main.cpp)
 target_link_libraries(csef PRIVATE csef_cli)

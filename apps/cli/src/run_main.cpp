@@ -16,6 +16,8 @@ constexpr const char* kUsage =
     "  verify FILE        compare a baked file with the analytic field it was made from\n"
     "  slice FILE         a 2-D slice of a baked field as PNG and CSV\n"
     "  score --q a,b,c,d  RULA score, its parts and the surrogate of one posture\n"
+    "  plan CONFIG.ini    plan one case (csef, tsef or ptp planner): path as CSV, HDF5, PNG\n"
+    "  experiment table1  the paper's Table I and Fig. 5: three planners, named and random cases\n"
     "\n"
     "'csef <command> --help' describes a command's options.\n";
 }  // namespace
@@ -43,6 +45,8 @@ int run_main(int argc, const char* const* argv, std::istream& in, std::ostream& 
     if (command == "verify") return run_verify(args, out, err);
     if (command == "slice") return run_slice(args, out, err);
     if (command == "score") return run_score(args, out, err);
+    if (command == "plan") return run_plan(args, out, err);
+    if (command == "experiment") return run_experiment(args, out, err);
   } catch (const std::exception& e) {
     // Libraries return errors; this is the last line of defence, never the plan.
     err << "csef " << command << ": internal error: " << e.what() << "\n";

@@ -17,6 +17,8 @@ int run_query(const Args& args, std::istream& in, std::ostream& out, std::ostrea
 int run_verify(const Args& args, std::ostream& out, std::ostream& err);
 int run_slice(const Args& args, std::ostream& out, std::ostream& err);
 int run_score(const Args& args, std::ostream& out, std::ostream& err);
+int run_plan(const Args& args, std::ostream& out, std::ostream& err);
+int run_experiment(const Args& args, std::ostream& out, std::ostream& err);
 
 /// Dispatches argv to a subcommand; prints usage for --help or no arguments.
 int run_main(int argc, const char* const* argv, std::istream& in, std::ostream& out,

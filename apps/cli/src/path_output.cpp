@@ -1,0 +1,120 @@
+#include "csef/cli/path_output.hpp"
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <hdf5.h>
+#include <hdf5_hl.h>
+#include <unistd.h>
+
+namespace csef::cli {
+
+namespace {
+std::string temp_name(const std::string& path) {
+  const std::filesystem::path p(path);
+  return (p.parent_path() / ("." + p.filename().string() + ".tmp." + std::to_string(getpid())))
+      .string();
+}
+
+Result<void> commit(const std::string& temp, const std::string& path) {
+  std::error_code ec;
+  std::filesystem::rename(temp, path, ec);
+  if (ec) {
+    std::filesystem::remove(temp, ec);
+    return make_error(path + ": cannot write (" + ec.message() + ")");
+  }
+  return {};
+}
+}  // namespace
+
+std::string path_csv_header(int dof, int task_dim) {
+  std::string h = "t";
+  for (int j = 0; j < dof; ++j) h += ",q" + std::to_string(j + 1);
+  static const char* const axes[] = {"x", "y", "z"};
+  for (int i = 0; i < task_dim; ++i) h += std::string(",") + axes[i];
+  return h + ",f_e";
+}
+
+std::string path_csv_rows(const planner::Plan& plan, const std::string& prefix) {
+  std::ostringstream o;
+  o.precision(10);
+  for (std::size_t k = 0; k < plan.size(); ++k) {
+    o << prefix << (k < plan.time.size() ? plan.time[k] : 0.0);
+    for (Eigen::Index j = 0; j < plan.q[k].size(); ++j) o << "," << plan.q[k][j];
+    for (Eigen::Index i = 0; i < plan.hand[k].size(); ++i) o << "," << plan.hand[k][i];
+    o << "," << plan.f_e[k] << "\n";
+  }
+  return o.str();
+}
+
+Result<void> write_text_file(const std::string& path, const std::string& text) {
+  const std::string temp = temp_name(path);
+  {
+    std::ofstream f(temp, std::ios::binary);
+    if (!f) return make_error(path + ": cannot write");
+    f << text;
+    f.flush();
+    if (!f) {
+      std::error_code ec;
+      std::filesystem::remove(temp, ec);
+      return make_error(path + ": write failed");
+    }
+  }
+  return commit(temp, path);
+}
+
+Result<void> write_path_csv(const std::string& path, const planner::Plan& plan, int dof,
+                            int task_dim) {
+  return write_text_file(path, path_csv_header(dof, task_dim) + "\n" + path_csv_rows(plan));
+}
+
+Result<void> write_path_hdf5(const std::string& path, const planner::Plan& plan, int dof,
+                             int task_dim) {
+  const std::string temp = temp_name(path);
+  H5E_auto2_t old_func = nullptr;
+  void* old_data = nullptr;
+  H5Eget_auto2(H5E_DEFAULT, &old_func, &old_data);
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors become messages, not stderr dumps
+  const hid_t f = H5Fcreate(temp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  bool ok = f >= 0;
+  const auto n = static_cast<hsize_t>(plan.size());
+  std::vector<double> t(plan.size(), 0.0), q(plan.size() * dof), hand(plan.size() * task_dim);
+  for (std::size_t k = 0; k < plan.size(); ++k) {
+    if (k < plan.time.size()) t[k] = plan.time[k];
+    for (int j = 0; j < dof; ++j) q[k * dof + j] = plan.q[k][j];
+    for (int i = 0; i < task_dim; ++i) hand[k * task_dim + i] = plan.hand[k][i];
+  }
+  auto dataset = [&](const char* name, const std::vector<double>& data, hsize_t cols,
+                     const char* units, const char* long_name) {
+    if (!ok) return;
+    const hsize_t dims[2] = {n, cols};
+    ok = H5LTmake_dataset_double(f, name, cols == 1 ? 1 : 2, dims, data.data()) >= 0 &&
+         H5LTset_attribute_string(f, name, "units", units) >= 0 &&
+         H5LTset_attribute_string(f, name, "long_name", long_name) >= 0;
+  };
+  dataset("time", t, 1, "s", "time stamp of the waypoint");
+  dataset("q", q, static_cast<hsize_t>(dof), "rad", "joint path q_k");
+  dataset("hand", hand, static_cast<hsize_t>(task_dim), "m", "hand path p0 + FK(q_k), task frame");
+  dataset("f_e", plan.f_e, 1, "rad", "ergonomic field along the path (the planner's field)");
+  if (ok) {
+    std::vector<int> jumps = plan.branch_jumps;
+    const hsize_t dims[1] = {static_cast<hsize_t>(jumps.size())};
+    if (jumps.empty()) jumps.push_back(0);  // a valid pointer for an empty dataset
+    ok = H5LTmake_dataset_int(f, "branch_jumps", 1, dims, jumps.data()) >= 0 &&
+         H5LTset_attribute_string(f, "/", "planner", plan.planner.c_str()) >= 0 &&
+         H5LTset_attribute_string(f, "/", "status", planner::to_string(plan.status)) >= 0 &&
+         H5LTset_attribute_string(f, "/", "message", plan.message.c_str()) >= 0;
+  }
+  if (f >= 0) ok = H5Fclose(f) >= 0 && ok;
+  H5Eset_auto2(H5E_DEFAULT, old_func, old_data);
+  if (!ok) {
+    std::error_code ec;
+    std::filesystem::remove(temp, ec);
+    return make_error(path + ": cannot write HDF5");
+  }
+  return commit(temp, path);
+}
+
+}  // namespace csef::cli

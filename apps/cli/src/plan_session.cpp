@@ -1,0 +1,190 @@
+#include "csef/cli/plan_session.hpp"
+
+#include <array>
+#include <variant>
+
+#include "csef/cli/bake_job.hpp"
+#include "csef/cli/tsef_job.hpp"
+#include "csef/fields/tsef.hpp"
+#include "csef/formats/hdf5_io.hpp"
+#include "csef/planner/arm.hpp"
+#include "csef/planner/case2.hpp"
+#include "csef/planner/ptp_planner.hpp"
+#include "csef/planner/tsef_planner.hpp"
+
+namespace csef::cli {
+
+const char* to_string(PlannerKind kind) noexcept {
+  switch (kind) {
+    case PlannerKind::Csef:
+      return "csef";
+    case PlannerKind::Tsef:
+      return "tsef";
+    case PlannerKind::Ptp:
+      return "ptp";
+  }
+  return "unknown";
+}
+
+Result<PlannerKind> parse_planner(std::string_view text) {
+  for (PlannerKind k : kAllPlanners)
+    if (text == to_string(k)) return k;
+  return make_error("unknown planner '" + std::string(text) + "' (expected csef, tsef or ptp)");
+}
+
+Result<planner::TsefGraph> tsef_graph(const formats::FieldFile& f) {
+  planner::TsefGraph g;
+  for (const formats::AxisInfo& a : f.axes) g.axes.push_back(a.axis);
+  const formats::Layer* reach = f.find_layer("reachable");
+  const formats::Layer* q = f.find_layer("q_star");
+  if (f.kind != "tsef" || !reach || !q)
+    return make_error("not a TSEF file (kind tsef with layers value, reachable, q_star)");
+  g.dof = q->components;
+  g.value = f.value.data;
+  g.q_star = q->data;
+  g.reachable.reserve(reach->data.size());
+  for (float v : reach->data) g.reachable.push_back(v != 0.0f ? 1 : 0);
+  if (const std::string e = planner::validate(g); !e.empty()) return make_error(e);
+  return g;
+}
+
+// Everything model-specific, held by the model's type.
+template <class Model>
+struct Typed {
+  static constexpr int kDof = planner::Arm<Model>::kDof;
+  static constexpr int kTask = planner::Arm<Model>::kTaskDim;
+  Model arm;
+  planner::BakedQStar<kTask> q_star;
+};
+
+struct PlanSession::State {
+  ExperimentConfig config;
+  formats::FieldFile csef_file, tsef_file;
+  runtime::AnyGrid csef;
+  planner::TsefGraph graph;
+  planner::AstarSearch search;
+  fields::TsefDefinition definition;
+  std::unique_ptr<fields::TsefSolver> ik;
+  std::variant<Typed<fields::PlanarArm2>, Typed<fields::UpperLimb4>> typed;
+};
+
+PlanSession::PlanSession(std::unique_ptr<State> state) : s_(std::move(state)) {}
+PlanSession::~PlanSession() = default;
+
+Result<std::unique_ptr<PlanSession>> PlanSession::create(const ExperimentConfig& config,
+                                                         bool quiet) {
+  if (config.csef.region_from_assessor)
+    return make_error(config.csef.path +
+                      ": task.region = assessor: the planners' metrics need an analytic region "
+                      "(point, ball or box)");
+  auto s = std::make_unique<State>();
+  s->config = config;
+  baker::BakeOptions bo;
+  bo.quiet = quiet;
+  Result<std::vector<BakeProduct>> c = bake_job(config.csef, "", bo);
+  if (!c) return make_error(c.error());
+  s->csef_file = std::move(c->front().file);
+  baker::TsefBakeOptions to;
+  to.quiet = quiet;
+  Result<std::vector<TsefProduct>> t = tsef_job(config.tsef, "", to);
+  if (!t) return make_error(t.error());
+  s->tsef_file = std::move(t->front().file);
+  Result<runtime::AnyGrid> grid = formats::to_runtime_grid(s->csef_file);
+  if (!grid) return make_error(config.csef.path + ": " + grid.error());
+  s->csef = std::move(grid.value());
+  Result<planner::TsefGraph> g = tsef_graph(s->tsef_file);
+  if (!g) return make_error(config.tsef.path + ": " + g.error());
+  s->graph = std::move(g.value());
+  Result<fields::TsefDefinition> def = tsef_definition(config.tsef, config.tsef.arms.front());
+  if (!def) return make_error(def.error());
+  s->definition = def.value();
+  s->ik = std::make_unique<fields::TsefSolver>(s->definition);
+  if (!s->ik->ok()) return make_error(config.tsef.path + ": " + s->ik->error());
+
+  Result<void> built = std::visit(
+      [&](const auto& arm) -> Result<void> {
+        using M = std::decay_t<decltype(arm)>;
+        using T = Typed<M>;
+        std::array<runtime::Axis, T::kTask> axes;
+        for (int i = 0; i < T::kTask; ++i) axes[i] = s->graph.axes[i];
+        auto q = planner::make_baked_q_star(axes, s->graph.value, s->graph.q_star, s->graph.dof,
+                                            s->definition.penalty);
+        if (!q) return make_error(config.tsef.path + ": " + q.error());
+        if (!s->csef.template as<T::kDof>())
+          return make_error(config.csef.path + ": the CSEF grid is not " + std::to_string(T::kDof) +
+                            "-D");
+        s->typed = T{arm, std::move(q.value())};
+        return {};
+      },
+      s->definition.model);
+  if (!built) return make_error(built.error());
+  return std::unique_ptr<PlanSession>(new PlanSession(std::move(s)));
+}
+
+int PlanSession::dof() const noexcept { return s_->definition.dof(); }
+int PlanSession::task_dim() const noexcept { return s_->definition.task_dim(); }
+const formats::FieldFile& PlanSession::csef_file() const noexcept { return s_->csef_file; }
+const formats::FieldFile& PlanSession::tsef_file() const noexcept { return s_->tsef_file; }
+
+fields::TaskVector PlanSession::hand(const fields::JointVector& q) const noexcept {
+  return std::visit(
+      [&](const auto& t) -> fields::TaskVector {
+        using T = std::decay_t<decltype(t)>;
+        using A = planner::Arm<decltype(t.arm)>;
+        const typename A::Task p =
+            s_->definition.p0.template head<T::kTask>() + A::fk(t.arm, q.template head<T::kDof>());
+        return planner::to_task_vector(p);
+      },
+      s_->typed);
+}
+
+void PlanSession::random_case(std::mt19937_64& rng, fields::JointVector& start,
+                              fields::TaskVector& target) const {
+  const fields::ModelInfo& m = s_->definition.info();
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  auto draw = [&] {
+    fields::JointVector q(m.dof);
+    for (int j = 0; j < m.dof; ++j) q[j] = m.lower[j] + (m.upper[j] - m.lower[j]) * u(rng);
+    return q;
+  };
+  start = draw();
+  target = hand(draw());
+}
+
+PlannedCase PlanSession::run(PlannerKind kind, const fields::JointVector& start,
+                             const fields::TaskVector& target, int repeats) {
+  PlannedCase out;
+  std::visit(
+      [&](const auto& t) {
+        using T = std::decay_t<decltype(t)>;
+        constexpr int D = T::kDof, P = T::kTask;
+        const runtime::Grid<D>& grid = *s_->csef.template as<D>();
+        const Eigen::Matrix<double, P, 1> p0 = s_->definition.p0.template head<P>();
+        // Wrong sizes become NaN inputs, which every planner answers with InvalidInput.
+        Eigen::Matrix<double, D, 1> q0 = Eigen::Matrix<double, D, 1>::Constant(NAN);
+        Eigen::Matrix<double, P, 1> p = Eigen::Matrix<double, P, 1>::Constant(NAN);
+        if (start.size() == D) q0 = start;
+        if (target.size() == P) p = target;
+        auto once = [&] {
+          switch (kind) {
+            case PlannerKind::Csef:
+              return planner::plan_case2(grid, *s_->ik, planner::to_joint_vector(q0),
+                                         planner::to_task_vector(p), s_->config.case2, &t.q_star);
+            case PlannerKind::Tsef:
+              return planner::plan_tsef(s_->graph, s_->search, t.arm, p0, q0, p,
+                                        s_->config.tsef_planner);
+            case PlannerKind::Ptp:
+              break;
+          }
+          return planner::plan_ptp(grid, t.arm, p0, q0, p, s_->config.ptp);
+        };
+        out.time_s = planner::median_time(repeats, [&] { out.plan = once(); });
+        out.metrics =
+            planner::evaluate_path(out.plan, s_->config.csef.csef, t.arm, s_->definition.p0,
+                                   planner::to_task_vector(p), s_->config.tolerances);
+      },
+      s_->typed);
+  return out;
+}
+
+}  // namespace csef::cli
