@@ -16,7 +16,6 @@ add_library(csef_cli STATIC
   cli/src/cmd_verify.cpp
   cli/src/cmd_slice.cpp
   cli/src/cmd_score.cpp
-  cli/src/png_image.cpp
   cli/src/run_main.cpp
   cli/src/experiment_config.cpp
   cli/src/plan_session.cpp

@@ -163,3 +163,26 @@ TEST_CASE("experiment table1: tables, figures, and the Wilson interval") {
   CHECK(no_out.code == 2);
   CHECK(line_count(no_out.err) == 1);
 }
+
+TEST_CASE("slice: the PNG is drawn from the CSV by the figure script") {
+  const auto dir = scratch_dir("slice_cli");
+  const std::string field = (dir / "f.h5").string();
+  REQUIRE(csef_run({"bake", source_path("configs/paper_2dof.ini"), "--out", field, "-q"}).code ==
+          0);
+  Run r = csef_run({"slice", field, "--png", (dir / "s.png").string(), "--pixels", "40"});
+  INFO(r.err);
+  REQUIRE(r.code == 0);
+  CHECK(is_png(dir / "s.png"));
+  // Without --csv the CSV was a temporary: only the field and the PNG remain.
+  int files = 0;
+  for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(dir)) ++files;
+  CHECK(files == 2);
+  r = csef_run({"slice", field, "--png", (dir / "t.png").string(), "--csv",
+                (dir / "t.csv").string(), "--pixels", "30"});
+  REQUIRE(r.code == 0);
+  CHECK(is_png(dir / "t.png"));
+  CHECK(line_count(read(dir / "t.csv")) == 1 + 30 * 30);
+  r = csef_run({"slice", field, "--png", (dir / "no" / "such" / "dir.png").string()});
+  CHECK(r.code == 2);
+  CHECK(line_count(r.err) == 1);
+}

@@ -1,13 +1,18 @@
-// csef slice FILE: a 2-D slice of a baked field through a point, as PNG and CSV, looked up
-// with the runtime (what a planner sees, not the analytic field).
+// csef slice FILE: a 2-D slice of a baked field through a point, as CSV and a PNG drawn from
+// it by tools/plot_slice.py (matplotlib), looked up with the runtime (what a planner sees,
+// not the analytic field).
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <ostream>
+#include <sstream>
+
+#include <unistd.h>
 
 #include "command_line.hpp"
 #include "csef/cli/field_metadata.hpp"
+#include "csef/cli/figure_script.hpp"
 #include "csef/cli/parse.hpp"
-#include "csef/cli/png_image.hpp"
 #include "csef/formats/hdf5_io.hpp"
 
 namespace csef::cli {
@@ -15,16 +20,19 @@ namespace po = boost::program_options;
 
 int run_slice(const Args& args, std::ostream& out, std::ostream& err) {
   po::options_description desc("options");
-  desc.add_options()
-      ("file", po::value<std::string>()->required(), "baked field (.h5)")
-      ("axes", po::value<std::string>()->default_value("1,2"), "the two axes of the slice (1-based)")
-      ("at", po::value<std::string>(), "the point the slice passes through (default: q_opt, or the grid centre)")
-      ("png", po::value<std::string>(), "write the slice as a PNG image")
-      ("csv", po::value<std::string>(), "write the slice as CSV (x,y,value,gx,gy,status)")
-      ("pixels", po::value<std::string>()->default_value("400"), "image width and height");
+  desc.add_options()("file", po::value<std::string>()->required(), "baked field (.h5)")(
+      "axes", po::value<std::string>()->default_value("1,2"),
+      "the two axes of the slice (1-based)")(
+      "at", po::value<std::string>(),
+      "the point the slice passes through (default: q_opt, or the grid centre)")(
+      "png", po::value<std::string>(),
+      "write the slice as a PNG image (tools/plot_slice.py: python3, matplotlib)")(
+      "csv", po::value<std::string>(), "write the slice as CSV (x,y,value,gx,gy,status)")(
+      "pixels", po::value<std::string>()->default_value("400"), "image width and height");
   po::positional_options_description pos;
   pos.add("file", 1);
-  ParsedCommand p = parse_command("slice", args, desc, pos, "FILE.h5 --png OUT.png [--csv OUT.csv]", out, err);
+  ParsedCommand p =
+      parse_command("slice", args, desc, pos, "FILE.h5 --png OUT.png [--csv OUT.csv]", out, err);
   if (p.help) return kExitOk;
   if (!p.ok) return kExitBadInput;
   if (!p.vm.count("png") && !p.vm.count("csv"))
@@ -44,7 +52,8 @@ int run_slice(const Args& args, std::ostream& out, std::ostream& err) {
     return err << "csef slice: --axes '" << p.vm["axes"].as<std::string>()
                << "': need two different axes in 1.." << d << "\n",
            kExitBadInput;
-  if (d < 2) return err << "csef slice: " << path << ": a 1-D field has no 2-D slice\n", kExitBadInput;
+  if (d < 2)
+    return err << "csef slice: " << path << ": a 1-D field has no 2-D slice\n", kExitBadInput;
   std::vector<double> at(static_cast<std::size_t>(d));
   for (int i = 0; i < d; ++i) at[i] = 0.5 * (grid->axes()[i].min + grid->axes()[i].max);
   if (Result<std::vector<double>> q = numbers_attribute(file.value(), "q_opt");
@@ -63,15 +72,19 @@ int run_slice(const Args& args, std::ostream& out, std::ostream& err) {
   const int n = static_cast<int>(pixels.value());
   const runtime::Axis& X = grid->axes()[ax];
   const runtime::Axis& Y = grid->axes()[ay];
-  std::vector<double> value(static_cast<std::size_t>(n) * n);
   std::vector<double> g(static_cast<std::size_t>(d));
-  std::ofstream csv;
-  if (p.vm.count("csv")) {
-    csv.open(p.vm["csv"].as<std::string>());
-    if (!csv) return err << "csef slice: " << p.vm["csv"].as<std::string>() << ": cannot write\n", kExitBadInput;
-    csv << file->axes[ax].name << "," << file->axes[ay].name << ",value,g_" << file->axes[ax].name
-        << ",g_" << file->axes[ay].name << ",status\n";
-  }
+  // The PNG is drawn from the CSV: without --csv it goes to a temporary beside the PNG.
+  const bool keep_csv = p.vm.count("csv") != 0;
+  const std::string csv_path =
+      keep_csv ? p.vm["csv"].as<std::string>()
+               : (std::filesystem::path(p.vm["png"].as<std::string>()).parent_path() /
+                  ("." + std::filesystem::path(p.vm["png"].as<std::string>()).filename().string() +
+                   ".csv.tmp." + std::to_string(getpid())))
+                     .string();
+  std::ofstream csv(csv_path);
+  if (!csv) return err << "csef slice: " << csv_path << ": cannot write\n", kExitBadInput;
+  csv << file->axes[ax].name << "," << file->axes[ay].name << ",value,g_" << file->axes[ax].name
+      << ",g_" << file->axes[ay].name << ",status\n";
   // Task-space fields hold a penalty where unreachable: drawn grey, kept out of the range.
   double cut = INFINITY;  // values above are drawn grey and kept out of the range
   // Anything above the largest reachable value is (interpolated with) the penalty.
@@ -89,35 +102,29 @@ int run_slice(const Args& args, std::ostream& out, std::ostream& err) {
       q[ay] = Y.max - (Y.max - Y.min) * (row + 0.5) / n;  // image rows run top-down
       double v = 0;
       const runtime::Status s = grid->sample(q.data(), &v, g.data());
-      value[static_cast<std::size_t>(row) * n + col] = v;
       if (v <= cut) {
         lo = std::min(lo, v);
         hi = std::max(hi, v);
       }
-      if (csv) csv << q[ax] << "," << q[ay] << "," << v << "," << g[ax] << "," << g[ay] << ","
-                   << runtime::to_string(s) << "\n";
+      csv << q[ax] << "," << q[ay] << "," << v << "," << g[ax] << "," << g[ay] << ","
+          << runtime::to_string(s) << "\n";
     }
   }
+  csv.close();
+  if (!csv) return err << "csef slice: " << csv_path << ": write failed\n", kExitBadInput;
   if (p.vm.count("png")) {
-    RgbImage img(n, n);
-    const double span = hi > lo ? hi - lo : 1.0;
-    const double step = 0.25;  // iso-lines every 0.25 rad of f_e
-    for (int row = 0; row < n; ++row)
-      for (int col = 0; col < n; ++col) {
-        const double v = value[static_cast<std::size_t>(row) * n + col];
-        auto c = viridis((v - lo) / span);
-        if (v <= 0.0) c = {255, 255, 255};  // Omega
-        if (v > cut) c = {160, 160, 160};  // unreachable (or blended with it)
-        // Darken pixels where an iso-line crosses to the right or below neighbour.
-        const double right = col + 1 < n ? value[static_cast<std::size_t>(row) * n + col + 1] : v;
-        const double down = row + 1 < n ? value[static_cast<std::size_t>(row + 1) * n + col] : v;
-        if (std::floor(v / step) != std::floor(right / step) ||
-            std::floor(v / step) != std::floor(down / step))
-          for (auto& ch : c) ch = static_cast<std::uint8_t>(ch * 0.55);
-        img.set(col, row, c);
-      }
-    if (Result<void> w = write_png(p.vm["png"].as<std::string>(), img); !w)
-      return err << "csef slice: " << w.error() << "\n", kExitBadInput;
+    std::ostringstream range;
+    range.precision(17);
+    range << (std::isfinite(cut) ? cut : -1.0);
+    const std::string title = path + ": " + file->value.long_name;
+    Result<void> fig = run_figure_script("plot_slice.py",
+                                         {csv_path, p.vm["png"].as<std::string>(),
+                                          file->axes[ax].name + " (" + file->axes[ax].units + ")",
+                                          file->axes[ay].name + " (" + file->axes[ay].units + ")",
+                                          "value (" + file->value.units + ")", range.str(), title});
+    std::error_code ec;
+    if (!keep_csv) std::filesystem::remove(csv_path, ec);
+    if (!fig) return err << "csef slice: " << fig.error() << "\n", kExitBadInput;
   }
   out << "slice of " << path << " over " << file->axes[ax].name << " x " << file->axes[ay].name
       << ": value " << lo << " .. " << hi << " " << file->value.units
