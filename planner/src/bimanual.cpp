@@ -119,6 +119,13 @@ BimanualPlan plan_bimanual(const runtime::Grid<4>& left_field, const fields::Tse
   out.left.planner = "csef_bimanual_left";
   out.right.planner = "csef_bimanual_right";
   auto finish = [&](PlanStatus s, int it, std::string msg) {
+    // One time base for both arms: the arc length of the 8-joint path.
+    std::vector<double> arc(out.left.q.size(), 0.0);
+    for (std::size_t k = 1; k < arc.size(); ++k) {
+      arc[k] = arc[k - 1] + std::hypot((out.left.q[k] - out.left.q[k - 1]).norm(),
+                                       (out.right.q[k] - out.right.q[k - 1]).norm());
+    }
+    out.left.time = out.right.time = time_stamps(arc, o.timing);
     out.status = out.left.status = out.right.status = s;
     out.iterations = out.left.iterations = out.right.iterations = it;
     out.message = out.left.message = out.right.message = std::move(msg);
@@ -142,10 +149,11 @@ BimanualPlan plan_bimanual(const runtime::Grid<4>& left_field, const fields::Tse
     return finish(PlanStatus::InvalidInput, 0, std::string("bimanual: ") + e);
   }
   if (!(o.eps > 0.0) || !std::isfinite(o.eps) || !(o.tol_m >= 0.0) || !(o.tol_rad >= 0.0) ||
-      o.max_iterations < 1 || std::isinf(o.d_task) || o.d_task <= 0.0) {
+      o.max_iterations < 1 || std::isinf(o.d_task) || o.d_task <= 0.0 ||
+      !detail::valid_timing(o.timing)) {
     return finish(PlanStatus::InvalidInput, 0,
                   "bimanual: eps must be > 0, tolerances >= 0, max_iterations >= 1, d_task > 0 "
-                  "or NaN");
+                  "or NaN, max_joint_speed > 0, min_duration >= 0");
   }
   Side l, r;
   l.arm = &std::get<fields::UpperLimb4>(left_ik.definition().model);

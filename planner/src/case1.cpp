@@ -60,6 +60,11 @@ Plan case1(const runtime::Grid<Arm<Model>::kDof>& field, const Model& arm,
                         std::to_string(o.tolerance) + " >= 0, max_iterations " +
                         std::to_string(o.max_iterations) + " >= 1");
   }
+  if (!detail::valid_timing(o.timing)) {
+    return b.finish(PlanStatus::InvalidInput, 0,
+                    "case 1: timing needs max_joint_speed > 0 (rad/s) and min_duration >= 0 (s)");
+  }
+  b.set_timing(o.timing);
   const typename A::Joints lo = lower_limits(arm);
   const typename A::Joints hi = upper_limits(arm);
   typename A::Joints q = typename A::Joints(q0_in).cwiseMax(lo).cwiseMin(hi);

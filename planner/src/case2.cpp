@@ -226,6 +226,11 @@ Plan walk(const runtime::Grid<Arm<Model>::kDof>& field, const Model& arm,
     return b.finish(PlanStatus::InvalidInput, 0,
                     "case 2: tol_m and tol_rad must be finite and >= 0, max_iterations >= 1");
   }
+  if (!detail::valid_timing(o.timing)) {
+    return b.finish(PlanStatus::InvalidInput, 0,
+                    "case 2: timing needs max_joint_speed > 0 (rad/s) and min_duration >= 0 (s)");
+  }
+  b.set_timing(o.timing);
   const J lo = lower_limits(arm);
   const J hi = upper_limits(arm);
   const J q_d = J(q_d_in).cwiseMax(lo).cwiseMin(hi);

@@ -45,6 +45,34 @@ double min_jerk_phase_inverse(double s) noexcept {
   return 0.5 * (lo + hi);
 }
 
+std::vector<double> time_stamps(const std::vector<double>& s, const TimingOptions& options) {
+  std::vector<double> time;
+  if (!(options.max_joint_speed > 0.0) || !std::isfinite(options.max_joint_speed) ||
+      !(options.min_duration >= 0.0) || !std::isfinite(options.min_duration)) {
+    return time;
+  }
+  const std::size_t n = s.size();
+  if (n == 0) return time;
+  const double length = s.back() - s.front();
+  if (!std::isfinite(length)) return time;
+  for (std::size_t k = 1; k < n; ++k) {
+    if (!(s[k] >= s[k - 1])) return time;  // decreasing or NaN
+  }
+  // Peak of d/dt [L phase(t/T)] is L * 15/8 / T (at tau = 1/2).
+  const double duration = std::max(options.min_duration, 1.875 * length / options.max_joint_speed);
+  time.resize(n, 0.0);
+  if (length <= 0.0) {
+    if (n > 1) time.back() = duration;
+    return time;
+  }
+  for (std::size_t k = 0; k < n; ++k) {
+    time[k] = duration * min_jerk_phase_inverse((s[k] - s.front()) / length);
+  }
+  time.front() = 0.0;
+  time.back() = duration;
+  return time;
+}
+
 bool time_parametrise(Plan& plan, const TimingOptions& options) {
   plan.time.clear();
   if (!(options.max_joint_speed > 0.0) || !std::isfinite(options.max_joint_speed) ||
@@ -56,20 +84,8 @@ bool time_parametrise(Plan& plan, const TimingOptions& options) {
   // Cumulative joint-space arc length (Euclidean, rad).
   std::vector<double> s(n, 0.0);
   for (std::size_t k = 1; k < n; ++k) s[k] = s[k - 1] + (plan.q[k] - plan.q[k - 1]).norm();
-  const double length = s.back();
-  // Peak of d/dt [L phase(t/T)] is L * 15/8 / T (at tau = 1/2).
-  const double duration = std::max(options.min_duration, 1.875 * length / options.max_joint_speed);
-  plan.time.resize(n, 0.0);
-  if (length <= 0.0) {
-    if (n > 1) plan.time.back() = duration;
-    return true;
-  }
-  for (std::size_t k = 0; k < n; ++k) {
-    plan.time[k] = duration * min_jerk_phase_inverse(s[k] / length);
-  }
-  plan.time.front() = 0.0;
-  plan.time.back() = duration;
-  return true;
+  plan.time = time_stamps(s, options);
+  return plan.time.size() == n;
 }
 
 }  // namespace csef::planner

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <chrono>
+#include <cmath>
 #include <string>
 
 #include "csef/planner/arm.hpp"
@@ -28,7 +29,11 @@ class PlanBuilder {
     plan_.f_e.push_back(f_e);
   }
 
+  /// The time parametrisation applied by finish() (checked by the caller first).
+  void set_timing(const TimingOptions& timing) { timing_ = timing; }
+
   Plan finish(PlanStatus status, int iterations, std::string message = {}) {
+    (void)time_parametrise(plan_, timing_);
     plan_.status = status;
     plan_.iterations = iterations;
     plan_.message = std::move(message);
@@ -51,7 +56,14 @@ class PlanBuilder {
   typename A::Task p0_;
   std::chrono::steady_clock::time_point start_;
   Plan plan_;
+  TimingOptions timing_;
 };
+
+/// True for finite options with max_joint_speed > 0 and min_duration >= 0.
+inline bool valid_timing(const TimingOptions& t) {
+  return t.max_joint_speed > 0.0 && std::isfinite(t.max_joint_speed) && t.min_duration >= 0.0 &&
+         std::isfinite(t.min_duration);
+}
 
 /// p0 (m): task_dim entries, or empty for the origin; false for anything else.
 template <int T>

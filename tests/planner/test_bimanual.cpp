@@ -72,6 +72,9 @@ TEST_CASE("bimanual coupling holds at every waypoint and both hands reach their 
     CHECK(bp.d_task == Approx(d).epsilon(1e-14));
     CHECK((s.hand_l(bp.left.q.back()) - p_l).norm() <= 1e-4);
     CHECK((s.hand_r(bp.right.q.back()) - p_r).norm() <= 1e-4);
+    REQUIRE(bp.left.time.size() == bp.left.size());
+    CHECK(bp.left.time == bp.right.time);
+    CHECK(bp.left.time.back() > 0.0);
     CHECK(test::all_finite(bp.left));
     CHECK(test::all_finite(bp.right));
     ++planned;

@@ -76,6 +76,11 @@ TEST_CASE("case 2 planar arm ends at FK(q) = p in the brute-force ergonomic post
     CHECK((q_end - ref).norm() < 5e-3);
     CHECK(plan.q.front() == q0);
     CHECK(plan.iterations + 1 == static_cast<int>(plan.q.size()));
+    // Timed by the default rule: T = 15/8 L / (1 rad/s).
+    REQUIRE(plan.time.size() == plan.q.size());
+    double length = 0.0;
+    for (std::size_t k = 1; k < plan.q.size(); ++k) length += (plan.q[k] - plan.q[k - 1]).norm();
+    CHECK(plan.time.back() == Approx(1.875 * length).epsilon(1e-12));
   }
 }
 

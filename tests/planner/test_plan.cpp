@@ -59,6 +59,17 @@ TEST_CASE("time parametrisation: duration, speed limit and min-jerk shape") {
   CHECK(p.time[100] == Approx(T / 2).epsilon(1e-12));
 }
 
+TEST_CASE("time stamps from arc lengths match the plan rule") {
+  Plan p = straight(11, 1.5);
+  REQUIRE(planner::time_parametrise(p, {}));
+  std::vector<double> s;
+  for (std::size_t k = 0; k < p.q.size(); ++k) s.push_back((p.q[k] - p.q[0]).norm());
+  const std::vector<double> t = planner::time_stamps(s, {});
+  REQUIRE(t.size() == p.time.size());
+  for (std::size_t k = 0; k < t.size(); ++k) CHECK(t[k] == Approx(p.time[k]).margin(1e-12));
+  CHECK(planner::time_stamps({0.0, 1.0, 0.5}, {}).empty());  // arc length must not decrease
+}
+
 TEST_CASE("time parametrisation edge cases") {
   Plan p = straight(5, 1.0);
   CHECK_FALSE(planner::time_parametrise(p, {0.0, 0.0}));

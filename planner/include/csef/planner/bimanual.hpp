@@ -33,6 +33,7 @@ struct BimanualOptions {
   double tol_m = 1e-4;         ///< |hand - target| goal tolerance per arm (m)
   double tol_rad = 1e-3;       ///< |q - q_d| goal tolerance per arm (rad)
   int max_iterations = 20000;  ///< step cap, >= 1
+  TimingOptions timing;        ///< one time base for both arms, from their 8-joint arc length
 };
 
 struct BimanualPlan {

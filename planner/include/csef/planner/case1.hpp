@@ -23,6 +23,7 @@ struct Case1Options {
   double step = 0.01;           ///< a: W-metric step (weighted rad), > 0
   double tolerance = 1e-3;      ///< stop when f_e <= this (weighted rad), >= 0
   int max_iterations = 20000;   ///< step cap, >= 1
+  TimingOptions timing;         ///< time stamps of the returned path (plan.hpp)
 };
 
 /// Gradient flow from q0 (rad) on the baked CSEF `field` (axes = the model's joints, rad).

@@ -41,6 +41,7 @@ struct Case2Options {
   double tol_m = 1e-4;         ///< |p0 + FK(q) - p| goal tolerance (m)
   double tol_rad = 1e-3;       ///< |q - q_d| goal tolerance (rad)
   int max_iterations = 20000;  ///< step cap, >= 1
+  TimingOptions timing;        ///< time stamps of the returned path (plan.hpp)
 };
 
 /// A baked TSEF's q* layer (the ergonomic IK projection), one grid per joint over the task

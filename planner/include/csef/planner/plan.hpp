@@ -66,6 +66,11 @@ struct TimingOptions {
 /// plan.time empty) for non-positive or non-finite options. Allocates plan.time only.
 bool time_parametrise(Plan& plan, const TimingOptions& options);
 
+/// The same rule from cumulative arc lengths s_k (rad, s_0 = 0, non-decreasing) instead of a
+/// plan's postures (e.g. the 8 joints of two arms); empty on bad options or input.
+std::vector<double> time_stamps(const std::vector<double>& arc_length,
+                                const TimingOptions& options);
+
 /// The minimum-jerk phase: 10 tau^3 - 15 tau^4 + 6 tau^5 for tau in [0, 1] (clamped).
 double min_jerk_phase(double tau) noexcept;
 /// Its inverse on [0, 1] (bisection to 1e-15; the phase is strictly increasing).
