@@ -121,3 +121,48 @@ TEST_CASE("bimanual bad input is a clear error") {
     CHECK(bp.status == planner::PlanStatus::InvalidInput);
   }
 }
+
+TEST_CASE("bimanual coupling and joint limits hold together on a narrowed range") {
+  // The right arm's q1 range is cut to start at its start posture's q1, towards which the
+  // field (q_opt has q1 = 0) pushes it, and the target has q1 there too: every waypoint
+  // must respect the bound and the coupling at once.
+  fields::TsefDefinition rdef = arm_def(fields::Side::Right, -0.2);
+  auto& rarm = std::get<fields::UpperLimb4>(rdef.model);
+  Eigen::Vector4d lo = rarm.info().lower, hi = rarm.info().upper;
+  lo[0] = 0.5;
+  rarm.set_limits(lo, hi);
+  const fields::TsefSolver right(rdef);
+  const fields::TsefSolver left(arm_def(fields::Side::Left, 0.2));
+  const auto& larm = std::get<fields::UpperLimb4>(left.definition().model);
+  const auto rgrid = test::sample_grid<4>(rdef.field, lo, hi, 17);
+  const auto lgrid =
+      test::sample_grid<4>(left.definition().field, larm.info().lower, larm.info().upper, 17);
+  const Eigen::Vector4d q0_l(0.3, 0.6, 0.1, -0.9), q0_r(0.5, 0.4, -0.2, -0.7);
+  const Eigen::Vector3d p0_l(0.0, 0.2, 0.0), p0_r(0.0, -0.2, 0.0);
+  const double d = ((p0_r + rarm.fk(q0_r)) - (p0_l + larm.fk(q0_l))).norm();
+  // Targets: the right hand where q1 sits at its new limit, the left one d away from it.
+  const Eigen::Vector3d p_r = p0_r + rarm.fk(Eigen::Vector4d(0.5, 0.9, 0.2, -0.5));
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int planned = 0;
+  for (int c = 0; c < 40 && planned < 2; ++c) {
+    const Eigen::Vector3d p_l =
+        p_r + d * Eigen::Vector3d(u(rng), 1.0 + u(rng), u(rng)).normalized();
+    if (!left.solve(fields::TaskVector(p_l)).reachable()) continue;
+    const auto bp = planner::plan_bimanual(lgrid, left, rgrid, right, fields::JointVector(q0_l),
+                                           fields::JointVector(q0_r), fields::TaskVector(p_l),
+                                           fields::TaskVector(p_r), {});
+    INFO(bp.message);
+    REQUIRE(bp.status == planner::PlanStatus::Reached);
+    double worst = 0.0, below = -1.0;
+    for (std::size_t k = 0; k < bp.left.size(); ++k) {
+      const Eigen::Vector4d ql = bp.left.q[k], qr = bp.right.q[k];
+      worst = std::max(worst, std::abs(((p0_r + rarm.fk(qr)) - (p0_l + larm.fk(ql))).norm() - d));
+      below = std::max(below, lo[0] - qr[0]);
+    }
+    CHECK(worst < 1e-4);
+    CHECK(below <= 0.0);
+    ++planned;
+  }
+  CHECK(planned == 2);
+}
