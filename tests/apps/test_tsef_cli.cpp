@@ -7,6 +7,7 @@
 
 #include "cli_harness.hpp"
 #include "csef/cli/bake_config.hpp"
+#include "csef/cli/experiment_config.hpp"
 #include "csef/formats/hdf5_io.hpp"
 #include "csef/formats/octomap_io.hpp"
 
@@ -147,9 +148,11 @@ TEST_CASE("every config in configs/ loads") {
   int n = 0;
   for (const auto& entry : std::filesystem::directory_iterator(source_path("configs"))) {
     if (entry.path().extension() != ".ini") continue;
+    // A bake config, or an experiment config (csef plan/experiment) naming two bake configs.
     auto c = cli::load_bake_config(entry.path().string());
-    INFO(entry.path() << ": " << c.error());
-    CHECK(c.ok());
+    auto e = cli::load_experiment_config(entry.path().string());
+    INFO(entry.path() << ": " << c.error() << " / " << e.error());
+    CHECK((c.ok() || e.ok()));
     ++n;
   }
   CHECK(n >= 13);
