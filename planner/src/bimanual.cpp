@@ -9,6 +9,7 @@
 
 #include "csef/planner/arm.hpp"
 #include "csef/planner/detail/potential_step.hpp"
+#include "csef/planner/detail/step_qp.hpp"
 #include "plan_builder.hpp"
 
 namespace csef::planner {
@@ -16,7 +17,7 @@ namespace {
 
 using A = Arm<fields::UpperLimb4>;
 using J = A::Joints;
-using Vec8 = Eigen::Matrix<double, 8, 1>;
+using detail::Vec8;
 
 // Newton projections onto c = 0 after the QP step; each squares the error, so two or three
 // reach rounding from the QP's O(|d|^2) linearisation error.
@@ -62,11 +63,31 @@ double qp_constraint(unsigned, const double* x, double* grad, void* data) {
   return d->c + d->a.dot(v);
 }
 
+std::string side_error(const fields::TsefSolver& ik, fields::Side want, const char* which) {
+  const auto* arm = std::get_if<fields::UpperLimb4>(&ik.definition().model);
+  if (!arm) {
+    return std::string(which) + " arm: the solver's model is " + ik.definition().info().name +
+           ", bimanual planning needs the 4-DoF upper limb";
+  }
+  if (!ik.ok()) return std::string(which) + " arm: invalid TSEF definition: " + ik.error();
+  if (arm->side() != want) {
+    return std::string(which) + " arm: the field is for the " +
+           (arm->side() == fields::Side::Left ? "left" : "right") + " arm (left/right swapped?)";
+  }
+  if (ik.definition().p0.size() != 3) return std::string(which) + " arm: p0 needs 3 entries";
+  return {};
+}
+
+}  // namespace
+
+namespace detail {
+
 // The step closest to du with the linearised coupling and the joint limits. Exact KKT
 // solution of the equality-only QP when it respects the bounds (then it is the QP's
 // optimum too, the QP being convex); else NLopt SLSQP on the bounded QP. False if neither
 // gives a feasible step.
-bool qp_step(const Vec8& du, const Vec8& a, double c, const Vec8& lo, const Vec8& hi, Vec8& d) {
+bool coupled_step_qp(const Vec8& du, const Vec8& a, double c, const Vec8& lo, const Vec8& hi,
+                     Vec8& d) {
   const double aa = a.squaredNorm();
   if (!(aa > 1e-24)) return false;
   d = du - a * ((a.dot(du) + c) / aa);
@@ -92,22 +113,7 @@ bool qp_step(const Vec8& du, const Vec8& a, double c, const Vec8& lo, const Vec8
   return d.allFinite() && std::abs(c + a.dot(d)) < 1e-9;
 }
 
-std::string side_error(const fields::TsefSolver& ik, fields::Side want, const char* which) {
-  const auto* arm = std::get_if<fields::UpperLimb4>(&ik.definition().model);
-  if (!arm) {
-    return std::string(which) + " arm: the solver's model is " + ik.definition().info().name +
-           ", bimanual planning needs the 4-DoF upper limb";
-  }
-  if (!ik.ok()) return std::string(which) + " arm: invalid TSEF definition: " + ik.error();
-  if (arm->side() != want) {
-    return std::string(which) + " arm: the field is for the " +
-           (arm->side() == fields::Side::Left ? "left" : "right") + " arm (left/right swapped?)";
-  }
-  if (ik.definition().p0.size() != 3) return std::string(which) + " arm: p0 needs 3 entries";
-  return {};
-}
-
-}  // namespace
+}  // namespace detail
 
 BimanualPlan plan_bimanual(const runtime::Grid<4>& left_field, const fields::TsefSolver& left_ik,
                            const runtime::Grid<4>& right_field, const fields::TsefSolver& right_ik,
@@ -226,7 +232,7 @@ BimanualPlan plan_bimanual(const runtime::Grid<4>& left_field, const fields::Tse
       const double c = coupling(l, r, ql, qr, d, &a);
       lo8 << l.lo - ql, r.lo - qr;
       hi8 << l.hi - ql, r.hi - qr;
-      if (!qp_step(du, a, c, lo8, hi8, step)) {
+      if (!detail::coupled_step_qp(du, a, c, lo8, hi8, step)) {
         return finish(
             PlanStatus::Infeasible, it,
             "bimanual: no step satisfies the linearised coupling within the joint limits");

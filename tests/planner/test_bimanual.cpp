@@ -6,6 +6,7 @@
 
 #include "csef/fields/tsef_presets.hpp"
 #include "csef/planner/bimanual.hpp"
+#include "csef/planner/detail/step_qp.hpp"
 #include "planner_test_util.hpp"
 
 using namespace csef;
@@ -165,4 +166,38 @@ TEST_CASE("bimanual coupling and joint limits hold together on a narrowed range"
     ++planned;
   }
   CHECK(planned == 2);
+}
+
+TEST_CASE("bimanual step QP against hand solutions") {
+  using planner::detail::Vec8;
+  const Vec8 du = Vec8::Constant(0.01);
+  Vec8 a = Vec8::Zero();
+  a[0] = 1.0;
+  a[1] = 1.0;
+  const double c = 0.05;
+  Vec8 lo = Vec8::Constant(-1.0), hi = Vec8::Constant(1.0), d;
+  SECTION("only the equality active: the KKT closed form") {
+    // d = du - a (a . du + c) / |a|^2: d0 = d1 = 0.01 - 0.07 / 2 = -0.025.
+    REQUIRE(planner::detail::coupled_step_qp(du, a, c, lo, hi, d));
+    CHECK(d[0] == Approx(-0.025).margin(1e-15));
+    CHECK(d[1] == Approx(-0.025).margin(1e-15));
+    for (int i = 2; i < 8; ++i) CHECK(d[i] == 0.01);
+  }
+  SECTION("a bound active too") {
+    // d0 >= -0.01 binds: then d0 = -0.01, d1 = -c - d0 = -0.04 (closest to du along the
+    // remaining line), the untouched joints keep du.
+    lo[0] = -0.01;
+    REQUIRE(planner::detail::coupled_step_qp(du, a, c, lo, hi, d));
+    CHECK(d[0] == Approx(-0.01).margin(1e-9));
+    CHECK(d[1] == Approx(-0.04).margin(1e-9));
+    for (int i = 2; i < 8; ++i) CHECK(d[i] == Approx(0.01).margin(1e-9));
+    CHECK(std::abs(c + a.dot(d)) < 1e-9);
+  }
+  SECTION("infeasible: the bounds forbid the equality") {
+    lo[0] = lo[1] = -0.01;  // a . d >= -0.02 > -c
+    CHECK_FALSE(planner::detail::coupled_step_qp(du, a, c, lo, hi, d));
+  }
+  SECTION("a zero constraint gradient") {
+    CHECK_FALSE(planner::detail::coupled_step_qp(du, Vec8::Zero(), c, lo, hi, d));
+  }
 }
