@@ -4,7 +4,7 @@
 //
 //   planner::Plan plan = planner::plan_case2(grid, arm, q0, p, options);
 //   if (plan.status != planner::PlanStatus::Reached) std::cerr << plan.message << '\n';
-//   planner::time_parametrise(plan, {});   // fills plan.time (s)
+//   planner::time_parametrise(plan, {2.0, 0.0});   // re-times it at 2 rad/s
 #pragma once
 
 #include <string>
@@ -29,9 +29,10 @@ enum class PlanStatus {
 /// Stable snake_case name ("reached", "max_iterations", ...) for CSV files and logs.
 const char* to_string(PlanStatus status) noexcept;
 
-/// A planned motion. All vectors have one entry per waypoint k = 0..size()-1 (time may be
-/// empty until time_parametrise() runs). Never contains NaN: a failed plan holds the
-/// waypoints reached so far (at least the start when it was valid), or nothing.
+/// A planned motion. All vectors have one entry per waypoint k = 0..size()-1 (the CSEF
+/// planners time their paths by time_parametrise() with their options' timing). Never contains NaN:
+/// a failed plan holds the waypoints reached so far (at least the start when it was valid), or
+/// nothing.
 struct Plan {
   std::string planner;  ///< e.g. "csef_case2", "tsef_astar", "ptp_minjerk"
   PlanStatus status = PlanStatus::InvalidInput;
