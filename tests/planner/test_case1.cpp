@@ -100,3 +100,29 @@ TEST_CASE("case 1 bad input gets a status and no NaN path") {
     CHECK(test::all_finite(p));
   }
 }
+
+TEST_CASE("case 1 on the upper limb: W-metric length to a 4-D ball") {
+  const fields::UpperLimb4 arm;
+  fields::CsefDefinition def;
+  fields::JointVector c(4), w(4);
+  c << 0.3, 0.5, 0.1, 0.5;
+  w << 1.0, 1.0, 1.0, 2.0;
+  def.region = fields::Region::ball(c, 0.4);
+  def.weights = w;
+  const auto grid = test::sample_grid<4>(def, arm.info().lower, arm.info().upper, 33);
+  planner::Case1Options o;
+  o.weights = w;
+  fields::JointVector q0(4);
+  q0 << 2.0, 2.2, -0.9, -1.2;
+  const planner::Plan p = planner::plan_case1(grid, arm, {}, q0, o);
+  REQUIRE(p.status == planner::PlanStatus::Reached);
+  const double closed = w.cwiseProduct(q0 - c).norm() - 0.4;
+  // Exact lower bound: f_e is 1-Lipschitz in the W metric, so no path from q0 to q_end is
+  // W-shorter than f_e(q0) - f_e(q_end) (analytic). Upper bound: on this coarse grid
+  // (h ~ 0.1 rad) the Hermite gradient bends the flow, 0.76 % longer (measured), so 1 %.
+  const double f_end = fields::evaluate(def, p.q.back()).value;
+  CHECK(f_end <= o.tolerance);
+  CHECK(w_length(p, w) >= closed - f_end - 1e-12);
+  CHECK(w_length(p, w) <= 1.01 * closed);
+  CHECK(p.hand.back().size() == 3);
+}
