@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
@@ -185,4 +186,20 @@ TEST_CASE("slice: the PNG is drawn from the CSV by the figure script") {
   r = csef_run({"slice", field, "--png", (dir / "no" / "such" / "dir.png").string()});
   CHECK(r.code == 2);
   CHECK(line_count(r.err) == 1);
+}
+
+TEST_CASE("figures: a missing python3 is one line, and no file is left behind") {
+  const auto dir = scratch_dir("figure_no_python");
+  const std::string field = (dir / "f.h5").string();
+  REQUIRE(csef_run({"bake", source_path("configs/paper_2dof.ini"), "--out", field, "-q"}).code ==
+          0);
+  ::setenv("CSEF_PYTHON", (dir / "no-such-python3").c_str(), 1);
+  const Run r = csef_run({"slice", field, "--png", (dir / "s.png").string(), "--pixels", "20"});
+  ::unsetenv("CSEF_PYTHON");
+  CHECK(r.code == 2);
+  CHECK(line_count(r.err) == 1);
+  CHECK(r.err.find("python3 not found") != std::string::npos);
+  int files = 0;
+  for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(dir)) ++files;
+  CHECK(files == 1);  // the field only: no PNG, no temporary CSV
 }
