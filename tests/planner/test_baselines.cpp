@@ -173,3 +173,52 @@ TEST_CASE("TSEF A*: failures are statuses") {
   zero.jump_rad = 0.0;
   CHECK(run(tsef_graph(), q0, {1, 0.5}, zero) == PlanStatus::InvalidInput);
 }
+
+TEST_CASE("4-DoF: PTP follows the line and TSEF A* (26-connected) reaches the target") {
+  const fields::UpperLimb4 arm;
+  const runtime::Grid<4> grid = [&] {
+    auto spec = baker::make_grid(arm.info().lower, arm.info().upper, {9, 9, 9, 9});
+    baker::BakeOptions o;
+    o.quiet = true;
+    auto baked = baker::bake_csef(fields::paper_upper_limb4_csef(), spec.value(), o);
+    auto g = runtime::Grid<4>::create({spec->axes[0], spec->axes[1], spec->axes[2], spec->axes[3]},
+                                      baked->values, baked->gradients);
+    return std::move(g.value());
+  }();
+  const fields::TsefDefinition def = fields::paper_upper_limb4_tsef();
+  baker::TsefBakeOptions to;
+  to.quiet = true;
+  auto bake = baker::bake_tsef(def, baker::default_tsef_grid(def, 0.08).value(), to);
+  REQUIRE(bake.ok());
+  planner::TsefGraph g{bake->grid.axes, bake->dof, bake->value, bake->reachable, bake->q_star};
+  REQUIRE(planner::validate(g).empty());
+
+  const Eigen::Vector3d p0 = Eigen::Vector3d::Zero();
+  const Eigen::Vector4d q0(0.2, 0.3, 0.1, 0.2);
+  const Eigen::Vector3d target = arm.fk(Eigen::Vector4d(0.4, 0.9, 0.2, 0.5));
+  const planner::Plan ptp = planner::plan_ptp(grid, arm, p0, q0, target);
+  REQUIRE(ptp.status == PlanStatus::Reached);
+  CHECK((ptp.hand.back() - planner::to_task_vector(target)).norm() < 1e-9);
+  const Eigen::Vector3d x0 = arm.fk(q0), u = (target - x0).normalized();
+  for (std::size_t k = 0; k < ptp.size(); ++k) {
+    const Eigen::Vector3d d = ptp.hand[k].head<3>() - x0;
+    CHECK((d - d.dot(u) * u).norm() < 1e-9);  // on the line, to the IK's reach tolerance
+    for (int j = 0; j < 4; ++j)
+      CHECK(
+          (ptp.q[k][j] >= arm.info().lower[j] - 1e-9 && ptp.q[k][j] <= arm.info().upper[j] + 1e-9));
+  }
+
+  planner::AstarSearch search;
+  const planner::Plan t = planner::plan_tsef(g, search, arm, p0, q0, target);
+  REQUIRE(finite(t));
+  REQUIRE((t.status == PlanStatus::Reached || t.status == PlanStatus::BranchJump));
+  CHECK((t.hand.back() - planner::to_task_vector(target)).norm() < 1e-9);
+  for (std::size_t k = 1; k < t.size(); ++k) {
+    // Consecutive voxel waypoints are 26-neighbours (or the final target).
+    if (k + 1 < t.size() && k > 1)
+      CHECK((t.hand[k] - t.hand[k - 1]).cwiseAbs().maxCoeff() < 0.08 + 1e-6);
+  }
+  // A 2-D graph for the 4-DoF arm is refused: mismatched files.
+  CHECK(planner::plan_tsef(tsef_graph(), search, arm, p0, q0, target).status ==
+        PlanStatus::InvalidInput);
+}
