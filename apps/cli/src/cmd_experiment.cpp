@@ -2,6 +2,8 @@
 // config's named cases and N seeded random start/target pairs planned by the CSEF Case 2
 // planner, the TSEF A* baseline and the PTP baseline on fields baked in memory, evaluated
 // by the same metrics; tables as Markdown and CSV, figures by tools/plot_table1.py.
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <map>

@@ -1,11 +1,13 @@
 #include "csef/cli/experiment_config.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <set>
 #include <sstream>
+#include <type_traits>
 
 #include <boost/program_options.hpp>
 

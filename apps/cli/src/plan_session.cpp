@@ -1,6 +1,7 @@
 #include "csef/cli/plan_session.hpp"
 
 #include <array>
+#include <cmath>
 #include <variant>
 
 #include "csef/cli/bake_job.hpp"
