@@ -32,18 +32,34 @@ double min_jerk_phase(double tau) noexcept {
   return t * t * t * (10.0 + t * (-15.0 + 6.0 * t));
 }
 
-double min_jerk_phase_inverse(double s) noexcept {
+namespace {
+
+// Safeguarded Newton on phase(tau) = s inside the bracket [lo, hi], from `guess`: a Newton
+// step that leaves the bracket (the derivative 30 tau^2 (1 - tau)^2 vanishes at both ends)
+// is replaced by bisection. Converges in a handful of steps from a nearby guess, where
+// plain bisection needs 50.
+double invert_phase(double s, double guess) noexcept {
   if (!(s > 0.0)) return 0.0;  // also NaN
   if (s >= 1.0) return 1.0;
   double lo = 0.0;
   double hi = 1.0;
-  // 60 halvings take the bracket below 1e-18: past double resolution on [0, 1].
-  for (int i = 0; i < 60 && hi - lo > 1e-15; ++i) {
-    const double mid = 0.5 * (lo + hi);
-    (min_jerk_phase(mid) < s ? lo : hi) = mid;
+  double t = std::clamp(guess, 0.0, 1.0);
+  for (int i = 0; i < 100; ++i) {
+    const double f = min_jerk_phase(t) - s;
+    if (f == 0.0) return t;
+    (f < 0.0 ? lo : hi) = t;
+    const double d = 30.0 * t * t * (1.0 - t) * (1.0 - t);
+    double next = d > 0.0 ? t - f / d : 0.5 * (lo + hi);
+    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+    if (std::abs(next - t) <= 1e-15 || hi - lo <= 1e-15) return next;
+    t = next;
   }
-  return 0.5 * (lo + hi);
+  return t;
 }
+
+}  // namespace
+
+double min_jerk_phase_inverse(double s) noexcept { return invert_phase(s, s); }
 
 std::vector<double> time_stamps(const std::vector<double>& s, const TimingOptions& options) {
   std::vector<double> time;
@@ -65,8 +81,10 @@ std::vector<double> time_stamps(const std::vector<double>& s, const TimingOption
     if (n > 1) time.back() = duration;
     return time;
   }
+  double tau = 0.0;  // warm start: tau_k is close to tau_{k-1}
   for (std::size_t k = 0; k < n; ++k) {
-    time[k] = duration * min_jerk_phase_inverse((s[k] - s.front()) / length);
+    tau = invert_phase((s[k] - s.front()) / length, tau);
+    time[k] = duration * tau;
   }
   time.front() = 0.0;
   time.back() = duration;
