@@ -46,7 +46,8 @@ double invert_phase(double s, double guess) noexcept {
   double t = std::clamp(guess, 0.0, 1.0);
   for (int i = 0; i < 100; ++i) {
     const double f = min_jerk_phase(t) - s;
-    if (f == 0.0) return t;
+    // 1e-13 in phase is < 1e-13 s on a path of up to 1000 s: far below any clock.
+    if (std::abs(f) <= 1e-13) return t;
     (f < 0.0 ? lo : hi) = t;
     const double d = 30.0 * t * t * (1.0 - t) * (1.0 - t);
     double next = d > 0.0 ? t - f / d : 0.5 * (lo + hi);

@@ -74,7 +74,7 @@ std::vector<double> time_stamps(const std::vector<double>& arc_length,
 
 /// The minimum-jerk phase: 10 tau^3 - 15 tau^4 + 6 tau^5 for tau in [0, 1] (clamped).
 double min_jerk_phase(double tau) noexcept;
-/// Its inverse on [0, 1] (safeguarded Newton to 1e-15; the phase is strictly increasing).
+/// Its inverse on [0, 1] (safeguarded Newton until the phase is within 1e-13 of s).
 double min_jerk_phase_inverse(double s) noexcept;
 
 }  // namespace csef::planner
