@@ -44,6 +44,8 @@ add_subdirectory(runtime)
 add_subdirectory(fields)
 add_subdirectory(baker)
 add_subdirectory(formats)
+add_subdirectory(metadata)
+add_subdirectory(verify)
 add_subdirectory(apps)
 
 if(CSEF_BUILD_TESTS)

@@ -3,12 +3,6 @@
 add_library(csef_cli STATIC
   cli/src/parse.cpp
   cli/src/bake_config.cpp
-  cli/src/field_metadata.cpp
-  cli/src/bake_job.cpp
-  cli/src/tsef_job.cpp
-  cli/src/verify.cpp
-  cli/src/verify_region.cpp
-  cli/src/verify_tsef.cpp
   cli/src/command_line.cpp
   cli/src/cmd_bake.cpp
   cli/src/cmd_inspect.cpp
@@ -19,7 +13,8 @@ add_library(csef_cli STATIC
   cli/src/png_image.cpp
   cli/src/run_main.cpp)
 target_include_directories(csef_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli/include)
-target_link_libraries(csef_cli PUBLIC csef_baker csef_formats csef_fields csef_runtime
+target_link_libraries(csef_cli PUBLIC csef_verify csef_metadata csef_baker csef_formats csef_fields
+                               csef_runtime
                                PRIVATE Boost::program_options)
 csef_target_warnings(csef_cli)
 

@@ -7,7 +7,8 @@ add_library(csef_baker
   src/bake_tsef.cpp
   src/bake_tsef_switches.cpp
   src/bake_csef.cpp
-  src/bake_region.cpp)
+  src/bake_region.cpp
+  src/bake_job.cpp)
 add_library(csef::baker ALIAS csef_baker)
 # Exact weighted distance transforms (docs/distance_transform.md).
 target_sources(csef_baker PRIVATE

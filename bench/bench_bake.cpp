@@ -10,7 +10,7 @@
 #include "csef/baker/bake_region.hpp"
 #include "csef/fields/presets.hpp"
 #include "csef/fields/rula_surrogate.hpp"
-#include "csef/fields/upper_limb.hpp"
+#include "csef/fields/models/upper_limb4/upper_limb4.hpp"
 
 using namespace csef;
 

@@ -19,7 +19,7 @@ int main(int argc, char** argv) {
   const double spacing = argc > 1 ? std::atof(argv[1]) : 0.01;
   const int max_threads = argc > 2 ? std::atoi(argv[2]) : 2;
   const fields::TsefDefinition def = fields::paper_upper_limb4_tsef();
-  auto grid = baker::default_tsef_grid(def, spacing);
+  auto grid = baker::tsef_grid(def, spacing);
   if (!grid) {
     std::printf("bench_tsef: %s\n", grid.error().c_str());
     return 0;

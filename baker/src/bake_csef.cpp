@@ -9,19 +9,6 @@
 
 namespace csef::baker {
 
-std::string format_bytes(std::uint64_t bytes) {
-  const char* units[] = {"B", "KiB", "MiB", "GiB", "TiB", "PiB", "EiB"};
-  double v = static_cast<double>(bytes);
-  int u = 0;
-  while (v >= 1024.0 && u < 6) {
-    v /= 1024.0;
-    ++u;
-  }
-  char buf[32];
-  std::snprintf(buf, sizeof buf, u == 0 ? "%.0f %s" : "%.1f %s", v, units[u]);
-  return buf;
-}
-
 Result<BakedField> bake_csef(const fields::CsefDefinition& field, const GridSpec& grid,
                              const BakeOptions& options) {
   if (const std::string bad = fields::validate(field); !bad.empty()) return make_error(bad);
@@ -31,10 +18,8 @@ Result<BakedField> bake_csef(const fields::CsefDefinition& field, const GridSpec
                       std::to_string(field.dim()) + " joints");
   const int floats = 1 + (options.store_gradient ? d : 0);
   const std::uint64_t need = estimate_bytes(grid, floats);
-  if (need > options.max_memory)
-    return make_error("grid: " + format_bytes(need) + " needed for " +
-                      std::to_string(grid.node_count()) + " nodes, --max-memory allows " +
-                      format_bytes(options.max_memory));
+  if (Result<void> ok = check_memory(need, grid, "nodes", options.max_memory); !ok)
+    return make_error(ok.error());
 
   BakedField out;
   out.grid = grid;
@@ -62,8 +47,7 @@ Result<BakedField> bake_csef(const fields::CsefDefinition& field, const GridSpec
     undefined += und;
   });
   progress.finish();
-  out.stats.seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  out.stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   out.stats.nodes = n;
   out.stats.inside_nodes = inside.load();
   out.stats.undefined_gradient_nodes = undefined.load();

@@ -45,10 +45,8 @@ Result<BakedField> bake_level_region(const LevelFunction& level, const fields::J
   // The level (double) and the transform's scratch come on top of the outputs.
   const int floats = 1 + (options.store_gradient ? d : 0) + 2 + 4;
   const std::uint64_t need = estimate_bytes(grid, floats);
-  if (need > options.max_memory)
-    return make_error("grid: " + format_bytes(need) + " needed for " +
-                      std::to_string(grid.node_count()) + " nodes, --max-memory allows " +
-                      format_bytes(options.max_memory));
+  if (Result<void> ok = check_memory(need, grid, "nodes", options.max_memory); !ok)
+    return make_error(ok.error());
   const std::uint64_t n = grid.node_count();
   std::vector<double> lv(n);
   std::atomic<std::uint64_t> bad_node{UINT64_MAX};
@@ -76,7 +74,8 @@ Result<BakedField> bake_level_region(const LevelFunction& level, const fields::J
   }
   const double sampling = since(t0);
   t0 = std::chrono::steady_clock::now();
-  Result<std::vector<float>> f = region_distance_field(grid, lv, weights, signed_inside, options.threads);
+  Result<std::vector<float>> f =
+      region_distance_field(grid, lv, weights, signed_inside, options.threads);
   if (!f) return make_error(f.error());
   BakedField out;
   out.grid = grid;

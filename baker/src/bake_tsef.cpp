@@ -6,29 +6,30 @@
 #include <cmath>
 #include <mutex>
 
-#include "csef/baker/bake_csef.hpp"  // format_bytes
 #include "csef/baker/parallel_nodes.hpp"
 #include "csef/baker/progress.hpp"
 
 namespace csef::baker {
 
-Result<GridSpec> default_tsef_grid(const fields::TsefDefinition& def, double spacing) {
+Result<GridSpec> tsef_grid(const fields::TsefDefinition& def, double spacing) {
   if (const std::string bad = fields::validate(def); !bad.empty()) return make_error(bad);
-  if (!(spacing > 0.0) || !std::isfinite(spacing))
+  const double h = spacing;
+  if (!(h > 0.0) || !std::isfinite(h))
     return make_error("spacing: must be positive and finite (m)");
   fields::TaskVector lo, hi;
   fields::reach_box(def, lo, hi);
-  const int d = def.task_dim();
-  fields::JointVector lower(d), upper(d);
-  std::vector<int> counts(static_cast<std::size_t>(d));
-  for (int i = 0; i < d; ++i) {
-    const double half = std::ceil((hi[i] - def.p0[i]) / spacing - 1e-9);
-    if (half > 5000.0) return make_error("spacing: " + std::to_string(spacing) + " m is too fine");
-    lower[i] = def.p0[i] - half * spacing;
-    upper[i] = def.p0[i] + half * spacing;
-    counts[static_cast<std::size_t>(i)] = 2 * static_cast<int>(half) + 1;
+  fields::JointVector a(lo.size()), b(lo.size());
+  std::vector<int> counts;
+  for (int i = 0; i < lo.size(); ++i) {
+    // Voxel centres at (k + 1/2) h: the cells of an OctoMap of resolution h.
+    const double k0 = std::floor(lo[i] / h - 0.5), k1 = std::ceil(hi[i] / h - 0.5);
+    a[i] = (k0 + 0.5) * h;
+    b[i] = (k1 + 0.5) * h;
+    if (k1 - k0 + 1 > 65535)
+      return make_error("spacing: " + std::to_string(h) + " m is too fine for the reach box");
+    counts.push_back(static_cast<int>(k1 - k0 + 1));
   }
-  return make_grid(lower, upper, counts);
+  return make_grid(a, b, counts);
 }
 
 std::uint64_t estimate_tsef_bytes(const GridSpec& grid, int dof, int task_dim) noexcept {
@@ -53,10 +54,8 @@ Result<TsefBake> bake_tsef(const fields::TsefDefinition& def, const GridSpec& gr
       return make_error("grid axis " + std::to_string(i + 1) +
                         ": needs finite min < max, count >= 2");
   const std::uint64_t need = estimate_tsef_bytes(grid, dof, td);
-  if (need > options.max_memory)
-    return make_error("grid: " + format_bytes(need) + " needed for " +
-                      std::to_string(grid.node_count()) + " voxels, --max-memory allows " +
-                      format_bytes(options.max_memory));
+  if (Result<void> ok = check_memory(need, grid, "voxels", options.max_memory); !ok)
+    return make_error(ok.error());
 
   TsefBake out;
   out.definition = def;

@@ -1,5 +1,7 @@
 #include "csef/baker/grid_spec.hpp"
 
+#include <cstdio>
+
 #include <cmath>
 #include <limits>
 #include <string>
@@ -35,15 +37,15 @@ std::vector<double> GridSpec::spacing() const {
 Result<GridSpec> make_grid(const fields::JointVector& lower, const fields::JointVector& upper,
                            const std::vector<int>& counts) {
   const auto n = static_cast<std::size_t>(counts.size());
-  if (n < 1 || n > 7)
-    return make_error("grid: " + std::to_string(n) + " axes, need 1 to 7");
+  if (n < 1 || n > 7) return make_error("grid: " + std::to_string(n) + " axes, need 1 to 7");
   if (static_cast<std::size_t>(lower.size()) != n || static_cast<std::size_t>(upper.size()) != n)
     return make_error("grid: " + std::to_string(n) + " point counts but " +
                       std::to_string(lower.size()) + " joints");
   GridSpec spec;
   for (std::size_t i = 0; i < n; ++i) {
     const std::string axis = "grid axis " + std::to_string(i + 1) + ": ";
-    if (counts[i] < 2) return make_error(axis + "point count " + std::to_string(counts[i]) + " < 2");
+    if (counts[i] < 2)
+      return make_error(axis + "point count " + std::to_string(counts[i]) + " < 2");
     if (!std::isfinite(lower[i]) || !std::isfinite(upper[i]) || !(lower[i] < upper[i]))
       return make_error(axis + "needs finite lower < upper");
     spec.axes.push_back(runtime::Axis{lower[i], upper[i], counts[i]});
@@ -57,6 +59,27 @@ std::uint64_t estimate_bytes(const GridSpec& spec, int floats_per_node) noexcept
   if (per != 0 && nodes > std::numeric_limits<std::uint64_t>::max() / per)
     return std::numeric_limits<std::uint64_t>::max();
   return nodes * per;
+}
+
+std::string format_bytes(std::uint64_t bytes) {
+  const char* units[] = {"B", "KiB", "MiB", "GiB", "TiB", "PiB", "EiB"};
+  double v = static_cast<double>(bytes);
+  int u = 0;
+  while (v >= 1024.0 && u < 6) {
+    v /= 1024.0;
+    ++u;
+  }
+  char buf[32];
+  std::snprintf(buf, sizeof buf, u == 0 ? "%.0f %s" : "%.1f %s", v, units[u]);
+  return buf;
+}
+
+Result<void> check_memory(std::uint64_t need, const GridSpec& grid, const char* what,
+                          std::uint64_t max_memory) {
+  if (need <= max_memory) return {};
+  return make_error("grid: " + format_bytes(need) + " needed for " +
+                    std::to_string(grid.node_count()) + " " + what + ", max_memory allows " +
+                    format_bytes(max_memory));
 }
 
 }  // namespace csef::baker

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "csef/fields/rula_bands.hpp"
 #include "csef/fields/rula_tables.hpp"
@@ -22,6 +23,12 @@ std::array<double, 2> rula_abduction_centres_deg(double threshold_deg) noexcept 
 std::array<double, 3> rula_hand_centres_m(double midline_m, double side_threshold_m,
                                           double reach_m) noexcept {
   return {-beyond(midline_m, reach_m), 0.0, beyond(side_threshold_m, reach_m)};
+}
+
+double rula_level(const UpperLimb4& model, const RulaOptions& options, double tau,
+                  const JointVector& q) noexcept {
+  Result<RulaSurrogate> s = rula_surrogate(model, q.head<4>(), options);
+  return s ? s->value - tau : std::numeric_limits<double>::quiet_NaN();
 }
 
 Result<RulaSurrogate> rula_surrogate(const UpperLimb4& model, const UpperLimb4::Joints& q,

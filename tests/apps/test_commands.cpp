@@ -93,7 +93,7 @@ TEST_CASE("bad arguments: one line naming the culprit, non-zero exit") {
       {{"bake", good, "--max-memory", "lots"}, "csef bake: --max-memory: 'lots' is not a byte count"},
       {{"bake", (dir / "missing.ini").string()}, "cannot open config file"},
       {{"bake", good, "--out", (dir / "x.h5").string(), "--max-memory", "1K", "-q"},
-       "--max-memory allows 1.0 KiB"},
+       "max_memory allows 1.0 KiB"},
       {{"bake", good, "--out", "/nonexistent-dir/x.h5", "-q"}, "/nonexistent-dir"},
       {{"inspect", (dir / "missing.h5").string()}, "missing.h5"},
       {{"inspect", junk}, "junk.h5"},

@@ -8,10 +8,10 @@
 #include <random>
 
 #include "csef/baker/bake_csef.hpp"
-#include "csef/cli/verify.hpp"
-#include "csef/fields/planar_arm.hpp"
+#include "csef/verify/csef_verify.hpp"
+#include "csef/fields/models/planar2/planar_arm2.hpp"
 #include "csef/fields/presets.hpp"
-#include "csef/fields/upper_limb.hpp"
+#include "csef/fields/models/upper_limb4/upper_limb4.hpp"
 #include "csef/runtime/any_grid.hpp"
 
 using namespace csef;
@@ -77,9 +77,9 @@ Errors errors_away_from_kink(const fields::CsefDefinition& f, const runtime::Any
 TEST_CASE("2-DoF paper field at 181x181: value error within the stated bound") {
   const auto f = fields::paper_planar2_csef();
   const auto g = bake_grid(f, fields::PlanarArm2().info(), {181, 181});
-  cli::VerifyOptions o;
+  verify::VerifyOptions o;
   o.samples = 50000;
-  const auto r = cli::verify_csef(f, g, o);
+  const auto r = verify::verify_csef(f, g, o);
   INFO("max value error " << r.random_points.max_abs << " / " << r.cell_midpoints.max_abs
                           << ", bound " << r.bound);
   CHECK(r.passed);
@@ -99,9 +99,9 @@ TEST_CASE("4-DoF paper field at 33^4: value error within the stated bound") {
   const auto f = fields::paper_upper_limb4_csef();
   const fields::UpperLimb4 arm;
   const auto g = bake_grid(f, arm.info(), {33, 33, 33, 33});
-  cli::VerifyOptions o;
+  verify::VerifyOptions o;
   o.samples = 50000;
-  const auto r = cli::verify_csef(f, g, o);
+  const auto r = verify::verify_csef(f, g, o);
   INFO("max value error " << r.random_points.max_abs << " / " << r.cell_midpoints.max_abs
                           << ", bound " << r.bound);
   CHECK(r.passed);

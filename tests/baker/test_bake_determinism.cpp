@@ -6,7 +6,7 @@
 
 #include "csef/baker/bake_csef.hpp"
 #include "csef/fields/presets.hpp"
-#include "csef/fields/upper_limb.hpp"
+#include "csef/fields/models/upper_limb4/upper_limb4.hpp"
 
 using namespace csef;
 

@@ -43,7 +43,7 @@ TEST_CASE("bake tsef: 1 and 2 threads give bit-identical layers (both models)") 
   for (const auto& def :
        {fields::paper_upper_limb4_tsef(fields::Side::Left), fields::paper_planar2_tsef()}) {
     const double spacing = def.task_dim() == 3 ? 0.08 : 0.05;
-    auto g = baker::default_tsef_grid(def, spacing);
+    auto g = baker::tsef_grid(def, spacing);
     REQUIRE(g.ok());
     auto a = baker::bake_tsef(def, *g, quiet(1));
     auto b = baker::bake_tsef(def, *g, quiet(2));
@@ -67,10 +67,11 @@ TEST_CASE("bake tsef: 1 and 2 threads give bit-identical layers (both models)") 
 
 TEST_CASE("bake tsef: layers equal the solver, with the penalty and fill conventions") {
   const auto def = fields::paper_upper_limb4_tsef();
-  auto g = baker::default_tsef_grid(def, 0.1);
+  auto g = baker::tsef_grid(def, 0.1);
   REQUIRE(g.ok());
-  CHECK(g->axes[0].min == Approx(-0.7));
-  CHECK(g->axes[0].count == 15);
+  // Reach 0.6755 m: voxel centres (k + 1/2) 0.1 m from -0.75 to 0.75 (an OctoMap's cells).
+  CHECK(g->axes[0].min == Approx(-0.75));
+  CHECK(g->axes[0].count == 16);
   auto b = baker::bake_tsef(def, *g, quiet(2));
   REQUIRE(b.ok());
   const fields::TsefSolver solver(def);
@@ -162,7 +163,7 @@ TEST_CASE("bake tsef: the runtime gradient of the value layer matches the analyt
 
 TEST_CASE("bake tsef: branch switches are flagged where the best branch changes") {
   const auto def = fields::paper_planar2_tsef();
-  auto g = baker::default_tsef_grid(def, 0.04);
+  auto g = baker::tsef_grid(def, 0.04);
   REQUIRE(g.ok());
   auto b = baker::bake_tsef(def, *g, quiet(2));
   REQUIRE(b.ok());
@@ -197,20 +198,20 @@ TEST_CASE("bake tsef: bad input is refused in one line") {
   auto r = baker::bake_tsef(def, g2, quiet(1));
   REQUIRE_FALSE(r.ok());
   CHECK(r.error().find("grid: 2 axes") == 0);
-  auto small = baker::default_tsef_grid(def, 0.01);
+  auto small = baker::tsef_grid(def, 0.01);
   REQUIRE(small.ok());
   baker::TsefBakeOptions o = quiet(1);
   o.max_memory = 1 << 20;
   r = baker::bake_tsef(def, *small, o);
   REQUIRE_FALSE(r.ok());
-  CHECK(r.error().find("--max-memory allows 1.0 MiB") != std::string::npos);
+  CHECK(r.error().find("max_memory allows 1.0 MiB") != std::string::npos);
   auto bad = def;
   bad.penalty = 0.5;
   r = baker::bake_tsef(bad, *small, quiet(1));
   REQUIRE_FALSE(r.ok());
   CHECK(r.error().find("penalty") == 0);
-  CHECK_FALSE(baker::default_tsef_grid(def, 0.0).ok());
-  CHECK_FALSE(baker::default_tsef_grid(def, -1.0).ok());
-  for (const auto& e : {r.error(), baker::default_tsef_grid(def, 0.0).error()})
+  CHECK_FALSE(baker::tsef_grid(def, 0.0).ok());
+  CHECK_FALSE(baker::tsef_grid(def, -1.0).ok());
+  for (const auto& e : {r.error(), baker::tsef_grid(def, 0.0).error()})
     CHECK(e.find('\n') == std::string::npos);
 }

@@ -54,7 +54,7 @@ TEST_CASE("bake refuses a grid over the memory bound before allocating") {
   o.max_memory = 1ull << 30;
   auto r = baker::bake_csef(f, g.value(), o);
   REQUIRE(!r.ok());
-  CHECK(r.error().find("--max-memory allows 1.0 GiB") != std::string::npos);
+  CHECK(r.error().find("max_memory allows 1.0 GiB") != std::string::npos);
   CHECK(r.error().find("grid: ") == 0);
 }
 

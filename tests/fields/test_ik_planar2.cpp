@@ -7,7 +7,7 @@
 #include <numbers>
 #include <random>
 
-#include "csef/fields/ik_planar2.hpp"
+#include "csef/fields/models/planar2/ik_planar2.hpp"
 #include "csef/fields/presets.hpp"
 #include "csef/fields/tsef.hpp"
 #include "csef/fields/tsef_presets.hpp"

@@ -7,7 +7,7 @@
 #include <numbers>
 #include <random>
 
-#include "csef/fields/ik_swivel.hpp"
+#include "csef/fields/models/upper_limb4/ik_swivel.hpp"
 #include "csef/fields/presets.hpp"
 #include "csef/fields/tsef_presets.hpp"
 

@@ -6,8 +6,8 @@
 #include <numbers>
 #include <random>
 
-#include "csef/fields/planar_arm.hpp"
-#include "csef/fields/upper_limb.hpp"
+#include "csef/fields/models/planar2/planar_arm2.hpp"
+#include "csef/fields/models/upper_limb4/upper_limb4.hpp"
 
 using namespace csef::fields;
 constexpr double kPi = std::numbers::pi;

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "csef/fields/models/upper_limb4/upper_limb4.hpp"
 #include "csef/fields/rula_angles.hpp"
 #include "csef/fields/rula_bands.hpp"
 #include "csef/fields/rula_optimum.hpp"
@@ -17,7 +18,6 @@
 #include "csef/fields/rula_score.hpp"
 #include "csef/fields/rula_surrogate.hpp"
 #include "csef/fields/rula_tables.hpp"
-#include "csef/fields/upper_limb.hpp"
 
 using namespace csef::fields;
 using Joints = UpperLimb4::Joints;

@@ -13,10 +13,9 @@
 #include <random>
 #include <vector>
 
-#include <Eigen/SVD>
-
 #include "csef/fields/presets.hpp"
 #include "csef/fields/tsef_presets.hpp"
+#include "csef/verify/tsef_brute_force.hpp"
 
 using namespace csef::fields;
 namespace {
@@ -36,71 +35,18 @@ double fe(const Joints& q) {
   return evaluate(f, qv).value;
 }
 
-// Minimum-norm Newton steps onto FK(q) = t.
-bool project(const UpperLimb4& arm, const Eigen::Vector3d& t, Joints& q) {
-  for (int it = 0; it < 8; ++it) {
-    const Eigen::Vector3d e = t - arm.fk(q);
-    if (e.norm() < 1e-13) return true;
-    const Eigen::Matrix<double, 3, 4> j = arm.jacobian(q);
-    const Eigen::Matrix3d jjt = j * j.transpose();
-    q += j.transpose() * jjt.ldlt().solve(e);
-  }
-  return (t - arm.fk(q)).norm() < 1e-12;
-}
-
-double refine(const UpperLimb4& arm, const Eigen::Vector3d& t, Joints q, Joints* best_q) {
-  if (!project(arm, t, q) || !within_limits(arm, q)) return 1e300;
-  double f = fe(q), step = 0.05;
-  while (step > 1e-11) {
-    const Eigen::JacobiSVD<Eigen::Matrix<double, 3, 4>> svd(arm.jacobian(q), Eigen::ComputeFullV);
-    const Eigen::Vector4d n = svd.matrixV().col(3);
-    bool improved = false;
-    for (double dir : {1.0, -1.0}) {
-      Joints c = q + dir * step * n;
-      if (project(arm, t, c) && within_limits(arm, c) && fe(c) < f) {
-        q = c;
-        f = fe(c);
-        improved = true;
-        break;
-      }
-    }
-    step *= improved ? 1.5 : 0.5;
-  }
-  *best_q = q;
-  return f;
-}
-
-double brute_force(const UpperLimb4& arm, const Eigen::Vector3d& t, std::mt19937_64& rng) {
-  const ArmSegments s = arm.segments();
-  const double c = (t.squaredNorm() - s.upper_arm * s.upper_arm - s.forearm * s.forearm) /
-                   (2 * s.upper_arm * s.forearm);
-  const double q4 = std::acos(std::clamp(c, -1.0, 1.0)) - kPi / 2;
-  struct Seed {
-    double f;
-    Joints q;
-  };
-  std::vector<Seed> kept;
-  const double step = 3.0 * kPi / 180.0;
-  const auto& lo = arm.info().lower;
-  const auto& hi = arm.info().upper;
-  for (double q1 = lo[0]; q1 <= hi[0]; q1 += step)
-    for (double q2 = lo[1]; q2 <= hi[1]; q2 += step)
-      for (double q3 = lo[2]; q3 <= hi[2]; q3 += step) {
-        const Joints q(q1, q2, q3, q4);
-        if ((arm.fk(q) - t).norm() < 0.035) kept.push_back({fe(q), q});
-      }
-  std::sort(kept.begin(), kept.end(), [](const Seed& a, const Seed& b) { return a.f < b.f; });
-  std::vector<Seed> seeds(kept.begin(), kept.begin() + std::min<std::size_t>(40, kept.size()));
-  if (kept.size() > 40) {
-    std::uniform_int_distribution<std::size_t> pick(40, kept.size() - 1);
-    for (int k = 0; k < 40; ++k) seeds.push_back(kept[pick(rng)]);
-  }
-  double best = 1e300;
-  for (const Seed& sd : seeds) {
-    Joints q;
-    best = std::min(best, refine(arm, t, sd.q, &q));
-  }
-  return best;
+// The shared brute force (csef::verify), denser than `csef verify` uses: seeds within 3.5 cm,
+// the 40 best plus 40 spread over the rest, the nullspace walk down to 1e-11 rad.
+double brute_force(const TsefDefinition& def, const Eigen::Vector3d& t) {
+  csef::verify::BruteForceOptions o;
+  o.step_rad = 3.0 * kPi / 180.0;
+  o.near_m = 0.035;
+  o.best_seeds = 40;
+  o.spread_seeds = 40;
+  o.min_step = 1e-11;
+  TaskVector p(3);
+  p << t.x(), t.y(), t.z();
+  return csef::verify::brute_force_tsef(def, p + def.p0, o);
 }
 
 }  // namespace
@@ -129,8 +75,8 @@ TEST_CASE("tsef upper limb: the global minimum matches an independent brute forc
       CHECK(within_limits(arm, qs));
       CHECK(fe(qs) == Approx(s.value).margin(1e-12));
       CHECK(s.value <= fe(q0) + 1e-12);  // no worse than the configuration that made t
-      const double bf = brute_force(arm, t, rng);
-      REQUIRE(bf < 1e299);
+      const double bf = brute_force(solver.definition(), t);
+      REQUIRE(std::isfinite(bf));
       // Global: never above the brute force (beyond its convergence tolerance) ...
       CHECK(s.value <= bf + 1e-6);
       // ... and, being feasible, not below it either unless the brute force stalled.

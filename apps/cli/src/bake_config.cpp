@@ -8,20 +8,14 @@
 #include <boost/program_options.hpp>
 
 #include "csef/cli/parse.hpp"
-#include "csef/fields/planar_arm.hpp"
-#include "csef/fields/presets.hpp"
 
 namespace csef::cli {
 namespace po = boost::program_options;
 
-fields::ArmSegments SubjectConfig::segments() const noexcept {
-  fields::ArmSegments s = fields::ArmSegments::from_height(height);
-  if (upper_arm) s.upper_arm = *upper_arm;
-  if (forearm) s.forearm = *forearm;
-  return s;
-}
-
 namespace {
+
+bool rula_model(const fields::ModelEntry& e) { return e.rula; }
+bool sided_model(const fields::ModelEntry& e) { return e.has_sides; }
 
 // Every key a bake config may hold, as "section.key". Unknown keys are errors, so a typo
 // never silently falls back to a default.
@@ -86,8 +80,9 @@ std::optional<Error> read_assessor(const Reader& r, BakeConfig& c) {
     if (r.has(key) && !needs)
       return r.bad(key, "only used with task.region = assessor or task.q_opt = assessor");
   if (!needs) return std::nullopt;
-  if (c.model != "upper_limb4")
-    return r.bad("field.model", "the RULA assessor scores the 4-DoF upper limb only (use upper_limb4)");
+  if (!fields::find_model(c.model)->rula)
+    return r.bad("field.model", "the RULA assessor scores the 4-DoF upper limb only (use " +
+                                    fields::model_names(rula_model) + ")");
   AssessorConfig a;
   if (r.has("task.assessor") && std::string(trim(r.raw("task.assessor"))) != "rula")
     return r.bad("task.assessor", "unknown assessor (expected rula)");
@@ -137,12 +132,13 @@ std::optional<Error> read_assessor(const Reader& r, BakeConfig& c) {
 
 // The task-space keys: voxel size, shoulder origin, OctoMap output.
 std::optional<Error> read_tsef(const Reader& r, BakeConfig& c) {
-  const std::size_t task_dim = c.model == "planar2" ? 2 : 3;
+  const fields::ModelEntry& model = *fields::find_model(c.model);
+  const auto task_dim = static_cast<std::size_t>(model.task_dim);
   if (r.has("grid.points")) return r.bad("grid.points", "a tsef grid is set by grid.spacing (m)");
   if (c.region_from_assessor)
     return r.bad("task.region", "a tsef needs an analytic region (point, ball or box); "
                                 "use task.q_opt = assessor for the assessor's optimum");
-  c.spacing = c.model == "planar2" ? 0.02 : 0.01;
+  c.spacing = model.default_task_spacing;
   std::optional<Error> err;
   auto positive = [](const std::string& s) -> Result<double> {
     Result<double> v = parse_real(s);
@@ -203,11 +199,12 @@ Result<BakeConfig> load_bake_config(const std::string& path) {
   if (err) return *err;
   if (c.kind != "csef" && c.kind != "tsef")
     return r.bad("field.kind", "unknown field kind (expected csef or tsef)");
-  if (!r.has("field.model")) return r.missing("field.model", "planar2 or upper_limb4");
+  if (!r.has("field.model")) return r.missing("field.model", fields::model_names());
   c.model = std::string(trim(r.raw("field.model")));
-  if (c.model != "planar2" && c.model != "upper_limb4")
-    return r.bad("field.model", "unknown model (expected planar2 or upper_limb4)");
-  const int dof = c.model == "planar2" ? 2 : 4;
+  const fields::ModelEntry* model = fields::find_model(c.model);
+  if (!model)
+    return r.bad("field.model", "unknown model (expected " + fields::model_names() + ")");
+  const int dof = model->dof;
 
   // Subject.
   read(r, "subject.name", c.subject.name, word, err);
@@ -227,8 +224,8 @@ Result<BakeConfig> load_bake_config(const std::string& path) {
     else if (arm == "left") c.arms = {fields::Side::Left};
     else if (arm == "both") c.arms = {fields::Side::Right, fields::Side::Left};
     else return r.bad("subject.arm", "expected right, left or both");
-    if (arm == "both" && c.model != "upper_limb4")
-      return r.bad("subject.arm", "both arms need model upper_limb4");
+    if (arm == "both" && !model->has_sides)
+      return r.bad("subject.arm", "both arms need model " + fields::model_names(sided_model));
   }
   c.subject.side = c.arms.front();
   for (const char* key : {"subject.lower", "subject.upper"}) {
@@ -243,7 +240,7 @@ Result<BakeConfig> load_bake_config(const std::string& path) {
 
   // Task: the paper's preset for the model, then explicit keys override.
   read(r, "task.name", c.task, word, err);
-  c.csef = dof == 2 ? fields::paper_planar2_csef() : fields::paper_upper_limb4_csef();
+  c.csef = model->paper_csef();
   bool have_preset = false;
   if (r.has("task.preset")) {
     if (std::string(trim(r.raw("task.preset"))) != "paper")
@@ -271,8 +268,9 @@ Result<BakeConfig> load_bake_config(const std::string& path) {
     return std::nullopt;
   };
   if (r.has("task.q_opt") && std::string(trim(r.raw("task.q_opt"))) == "assessor") {
-    if (c.model != "upper_limb4")
-      return r.bad("task.q_opt", "q_opt from the assessor needs model upper_limb4");
+    if (!model->rula)
+      return r.bad("task.q_opt", "q_opt from the assessor needs model " +
+                                     fields::model_names(rula_model));
     c.q_opt_from_assessor = true;
   } else if (auto e = vector_key("task.q_opt", c.csef.region.center)) {
     return *e;
@@ -305,7 +303,7 @@ Result<BakeConfig> load_bake_config(const std::string& path) {
   if (auto e = read_assessor(r, c)) return *e;
   if (r.has("task.targets")) {
     Result<std::vector<double>> t = parse_real_list(r.raw("task.targets"));
-    const std::size_t per = c.model == "planar2" ? 2 : 3;
+    const auto per = static_cast<std::size_t>(model->task_dim);
     if (!t) return r.bad("task.targets", t.error());
     if (t->size() % per != 0)
       return r.bad("task.targets", std::to_string(t->size()) + " numbers, need " +
@@ -317,7 +315,7 @@ Result<BakeConfig> load_bake_config(const std::string& path) {
   if (err) return *err;
 
   // Grid.
-  c.points.assign(static_cast<std::size_t>(dof), dof == 2 ? 181 : 33);
+  c.points.assign(static_cast<std::size_t>(dof), model->default_grid_points);
   if (r.has("grid.points")) {
     Result<std::vector<int>> p = parse_integer_list(r.raw("grid.points"), 2, 1 << 20);
     if (!p) return r.bad("grid.points", p.error());
@@ -338,36 +336,9 @@ Result<BakeConfig> load_bake_config(const std::string& path) {
   if (r.has("output.file")) c.output = std::string(trim(r.raw("output.file")));
 
   // The model's limits must be sane for the grid to span them.
-  Result<fields::ModelInfo> m = model_info(c);
+  Result<fields::ModelInfo> m = baker::model_info(c);
   if (!m) return make_error(path + ": " + m.error());
   return c;
-}
-
-fields::UpperLimb4 upper_limb(const BakeConfig& c, fields::Side side) {
-  fields::UpperLimb4 arm(c.subject.segments(), side);
-  fields::UpperLimb4::Joints lo = arm.info().lower.head<4>(), hi = arm.info().upper.head<4>();
-  if (c.subject.lower) lo = c.subject.lower->head<4>();
-  if (c.subject.upper) hi = c.subject.upper->head<4>();
-  arm.set_limits(lo, hi);
-  return arm;
-}
-
-Result<fields::ModelInfo> model_info(const BakeConfig& c) {
-  fields::ModelInfo info;
-  if (c.model == "planar2") {
-    info = fields::PlanarArm2().info();
-  } else if (c.model == "upper_limb4") {
-    info = fields::UpperLimb4(c.subject.segments(), c.subject.side).info();
-  } else {
-    return make_error("unknown model '" + c.model + "'");
-  }
-  if (c.subject.lower) info.lower = *c.subject.lower;
-  if (c.subject.upper) info.upper = *c.subject.upper;
-  for (int i = 0; i < info.dof; ++i)
-    if (!(info.lower[i] < info.upper[i]))
-      return make_error("subject joint limits: joint " + std::to_string(i + 1) +
-                        " needs lower < upper");
-  return info;
 }
 
 }  // namespace csef::cli

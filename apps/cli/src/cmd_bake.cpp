@@ -6,12 +6,10 @@
 #include "command_line.hpp"
 #include "csef/baker/bake_csef.hpp"
 #include "csef/cli/bake_config.hpp"
-#include "csef/cli/bake_job.hpp"
-#include "csef/cli/tsef_job.hpp"
-#include "csef/formats/octomap_io.hpp"
-#include "csef/cli/field_metadata.hpp"
 #include "csef/cli/parse.hpp"
 #include "csef/formats/hdf5_io.hpp"
+#include "csef/formats/octomap_io.hpp"
+#include "csef/metadata/job_files.hpp"
 
 namespace csef::cli {
 namespace po = boost::program_options;
@@ -25,15 +23,21 @@ std::string with_suffix(const std::string& path, const std::string& suffix) {
   return path.substr(0, dot) + suffix;
 }
 
+// " right" / " left" for a model with sides, "" otherwise.
+std::string side_label(const BakeConfig& config, fields::Side side) {
+  const fields::ModelEntry* m = fields::find_model(config.model);
+  return m && m->has_sides ? " " + std::string(fields::to_string(side)) : "";
+}
+
 int bake_tsef_files(const BakeConfig& config, const std::string& path,
                     const baker::BakeOptions& options, std::ostream& out, std::ostream& err) {
   baker::TsefBakeOptions t;
   t.threads = options.threads;
   t.quiet = options.quiet;
   t.max_memory = options.max_memory;
-  Result<std::vector<TsefProduct>> products = tsef_job(config, path, t);
+  Result<std::vector<metadata::TsefProduct>> products = metadata::tsef_job_files(config, path, t);
   if (!products) return err << "csef bake: " << products.error() << "\n", kExitBadInput;
-  for (const TsefProduct& p : products.value()) {
+  for (const metadata::TsefProduct& p : products.value()) {
     if (Result<void> w = formats::write_field(p.path, p.file); !w)
       return err << "csef bake: " << w.error() << "\n", kExitBadInput;
     std::string trees;
@@ -49,7 +53,7 @@ int bake_tsef_files(const BakeConfig& config, const std::string& path,
     double h3 = 1.0;
     for (const auto& a : p.file.axes) h3 *= a.axis.spacing();
     out << "baked tsef " << config.model
-        << (config.model == "upper_limb4" ? (p.side == fields::Side::Right ? " right" : " left") : "")
+        << side_label(config, p.side)
         << " (subject " << config.subject.name << ", task " << config.task << "): " << s.voxels
         << " voxels in " << std::fixed << std::setprecision(2) << s.seconds << " s on " << s.threads
         << " thread(s) (" << std::setprecision(0) << static_cast<double>(s.voxels) / std::max(s.seconds, 1e-9)
@@ -100,16 +104,17 @@ int run_bake(const Args& args, std::ostream& out, std::ostream& err) {
            kExitBadInput;
 
   if (config->kind == "tsef") return bake_tsef_files(config.value(), path, options, out, err);
-  Result<std::vector<BakeProduct>> products = bake_job(config.value(), path, options);
+  Result<std::vector<metadata::BakeProduct>> products =
+      metadata::csef_job_files(config.value(), path, options);
   if (!products) return err << "csef bake: " << products.error() << "\n", kExitBadInput;
   // Every product is baked before the first is written, so a failed bake writes nothing;
   // each write is atomic on its own.
-  for (BakeProduct& product : products.value()) {
+  for (metadata::BakeProduct& product : products.value()) {
     if (Result<void> w = formats::write_field(product.path, product.file); !w)
       return err << "csef bake: " << w.error() << "\n", kExitBadInput;
     const baker::BakeStats& stats = product.stats;
     out << "baked " << product.file.kind << " " << config->model
-        << (config->model == "upper_limb4" ? (product.side == fields::Side::Right ? " right" : " left") : "")
+        << side_label(config.value(), product.side)
         << " (subject " << config->subject.name << ", task " << config->task << "): " << stats.nodes
         << " nodes in " << std::fixed << std::setprecision(3) << stats.seconds << " s on "
         << stats.threads << " thread(s), " << std::setprecision(1)

@@ -23,7 +23,7 @@ const char* action_level(int score) {
 int run_score(const Args& args, std::ostream& out, std::ostream& err) {
   po::options_description desc("options");
   desc.add_options()
-      ("model,m", po::value<std::string>()->default_value("upper_limb4"), "kinematic model (upper_limb4)")
+      ("model,m", po::value<std::string>()->default_value(std::string(fields::UpperLimb4::kName)), "kinematic model (one the RULA assessor scores)")
       ("q", po::value<std::string>()->required(), "posture q1,q2,q3,q4 in rad (pi/4 style allowed)")
       ("subject,s", po::value<std::string>(),
        "a bake config whose subject (segments, arm, limits) and [assessor] inputs to use")
@@ -33,26 +33,29 @@ int run_score(const Args& args, std::ostream& out, std::ostream& err) {
   if (p.help) return kExitOk;
   if (!p.ok) return kExitBadInput;
   const std::string model = p.vm["model"].as<std::string>();
-  if (model != "upper_limb4")
-    return err << "csef score: --model '" << model << "': RULA scores the upper_limb4 model only\n",
+  auto rula_model = [](const fields::ModelEntry& e) { return e.rula; };
+  const fields::ModelEntry* entry = fields::find_model(model);
+  if (!entry || !entry->rula)
+    return err << "csef score: --model '" << model << "': RULA scores the "
+               << fields::model_names(rula_model) << " model only\n",
            kExitBadInput;
   Result<std::vector<double>> q = parse_real_list(p.vm["q"].as<std::string>());
   if (!q) return err << "csef score: --q: " << q.error() << "\n", kExitBadInput;
-  if (q->size() != 4)
+  if (static_cast<int>(q->size()) != entry->dof)
     return err << "csef score: --q '" << p.vm["q"].as<std::string>() << "': " << q->size()
-               << " angles, upper_limb4 has 4\n",
+               << " angles, " << entry->name << " has " << entry->dof << "\n",
            kExitBadInput;
 
   BakeConfig config;
-  config.model = "upper_limb4";
+  config.model = model;
   config.arms = {fields::Side::Right};
   fields::RulaOptions options;
   if (p.vm.count("subject")) {
     Result<BakeConfig> c = load_bake_config(p.vm["subject"].as<std::string>());
     if (!c) return err << "csef score: " << c.error() << "\n", kExitBadInput;
-    if (c->model != "upper_limb4")
-      return err << "csef score: " << c->path << ": field.model is " << c->model
-                 << ", not upper_limb4\n",
+    if (c->model != model)
+      return err << "csef score: " << c->path << ": field.model is " << c->model << ", not "
+                 << model << "\n",
              kExitBadInput;
     config = c.value();
     if (config.assessor) options = config.assessor->rula;
@@ -64,7 +67,10 @@ int run_score(const Args& args, std::ostream& out, std::ostream& err) {
       return err << "csef score: --arm '" << arm << "': expected right or left\n", kExitBadInput;
     side = arm == "right" ? fields::Side::Right : fields::Side::Left;
   }
-  const fields::UpperLimb4 arm = upper_limb(config, side);
+  Result<fields::ArmModel> built = baker::arm_model(config, side);
+  if (!built) return err << "csef score: " << built.error() << "\n", kExitBadInput;
+  // RULA is defined on the upper limb (rula_score.hpp): the registry's rula models are it.
+  const fields::UpperLimb4& arm = std::get<fields::UpperLimb4>(built.value());
   const fields::UpperLimb4::Joints joints(q->data());
   Result<fields::RulaScore> s = fields::rula_score(arm, joints, options);
   Result<fields::RulaSurrogate> g = fields::rula_surrogate(arm, joints, options);

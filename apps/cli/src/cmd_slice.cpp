@@ -5,7 +5,8 @@
 #include <ostream>
 
 #include "command_line.hpp"
-#include "csef/cli/field_metadata.hpp"
+#include "csef/metadata/attribute_names.hpp"
+#include "csef/metadata/attributes.hpp"
 #include "csef/cli/parse.hpp"
 #include "csef/cli/png_image.hpp"
 #include "csef/formats/hdf5_io.hpp"
@@ -47,7 +48,7 @@ int run_slice(const Args& args, std::ostream& out, std::ostream& err) {
   if (d < 2) return err << "csef slice: " << path << ": a 1-D field has no 2-D slice\n", kExitBadInput;
   std::vector<double> at(static_cast<std::size_t>(d));
   for (int i = 0; i < d; ++i) at[i] = 0.5 * (grid->axes()[i].min + grid->axes()[i].max);
-  if (Result<std::vector<double>> q = numbers_attribute(file.value(), "q_opt");
+  if (Result<std::vector<double>> q = metadata::numbers_attribute(file.value(), metadata::kQOpt);
       q && static_cast<int>(q->size()) == d)
     at = *q;
   if (p.vm.count("at")) {

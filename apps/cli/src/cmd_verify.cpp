@@ -4,15 +4,18 @@
 #include <ostream>
 
 #include "command_line.hpp"
-#include "csef/cli/field_metadata.hpp"
 #include "csef/cli/parse.hpp"
-#include "csef/cli/verify.hpp"
-#include "csef/cli/verify_region.hpp"
-#include "csef/cli/verify_tsef.hpp"
 #include "csef/formats/hdf5_io.hpp"
+#include "csef/metadata/attribute_names.hpp"
+#include "csef/metadata/attributes.hpp"
+#include "csef/metadata/csef_file.hpp"
+#include "csef/verify/csef_verify.hpp"
+#include "csef/verify/region_verify.hpp"
+#include "csef/verify/tsef_verify.hpp"
 
 namespace csef::cli {
 namespace po = boost::program_options;
+using namespace csef::verify;
 namespace {
 
 void print(std::ostream& out, const char* label, const ErrorStats& s) {
@@ -82,7 +85,7 @@ int run_verify(const Args& args, std::ostream& out, std::ostream& err) {
     return err << "csef verify: " << path << ": kind '" << file->kind
                << "' is not verified by this version (expected csef)\n",
            kExitBadInput;
-  if (Result<std::string> region = string_attribute(file.value(), "region");
+  if (Result<std::string> region = metadata::string_attribute(file.value(), metadata::kRegion);
       region && region.value() == "assessor") {
     RegionVerifyOptions ro;
     ro.nodes = std::min<std::uint64_t>(options.samples, 2000);
@@ -101,7 +104,7 @@ int run_verify(const Args& args, std::ostream& out, std::ostream& err) {
         << (r->passed ? "PASS" : "FAIL") << "\n";
     return r->passed ? kExitOk : kExitCheckFailed;
   }
-  Result<fields::CsefDefinition> field = csef_from_file(file.value());
+  Result<fields::CsefDefinition> field = metadata::csef_from_file(file.value());
   if (!field) return err << "csef verify: " << path << ": " << field.error() << "\n", kExitBadInput;
   Result<runtime::AnyGrid> grid = formats::to_runtime_grid(file.value());
   if (!grid) return err << "csef verify: " << path << ": " << grid.error() << "\n", kExitBadInput;

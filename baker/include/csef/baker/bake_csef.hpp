@@ -33,11 +33,9 @@ struct BakedField {
 };
 
 /// Checks the definition and the memory bound before allocating: errors are one line
-/// ("grid: 2.1 GiB needed, --max-memory allows 1.0 GiB"). Deterministic for any threads.
+/// (check_memory in grid_spec.hpp). Deterministic for any threads.
 Result<BakedField> bake_csef(const fields::CsefDefinition& field, const GridSpec& grid,
                              const BakeOptions& options);
 
-/// "1.5 GiB" style formatting of a byte count, for messages.
-std::string format_bytes(std::uint64_t bytes);
 
 }  // namespace csef::baker

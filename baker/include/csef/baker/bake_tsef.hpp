@@ -49,9 +49,17 @@ struct TsefBake {
   TsefBakeStats stats;
 };
 
-/// The default grid: fields::reach_box of the definition, widened to whole multiples of
-/// `spacing` (m) around p0 so that p0 is a node and the spacing is exact.
-Result<GridSpec> default_tsef_grid(const fields::TsefDefinition& def, double spacing);
+/// The task-space grid of a TSEF bake (the one convention: `csef bake`, the benchmarks and
+/// code all use it): fields::reach_box of the definition widened to voxel centres at
+/// (k + 1/2) h (k integer, h = `spacing` in m) in the task frame, so that every voxel is a
+/// cell of an OctoMap of resolution h. Errors: an invalid definition, spacing not positive
+/// and finite, more than 65535 voxels per axis.
+Result<GridSpec> tsef_grid(const fields::TsefDefinition& def, double spacing);
+
+/// The former name of tsef_grid (same grid).
+inline Result<GridSpec> default_tsef_grid(const fields::TsefDefinition& def, double spacing) {
+  return tsef_grid(def, spacing);
+}
 
 /// Bytes of the outputs of a bake of `grid` for a model with `dof` joints and `task_dim`.
 std::uint64_t estimate_tsef_bytes(const GridSpec& grid, int dof, int task_dim) noexcept;

@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "csef/fields/joint_vector.hpp"
@@ -33,5 +34,14 @@ Result<GridSpec> make_grid(const fields::JointVector& lower, const fields::Joint
 
 /// Bytes a bake of `spec` allocates for `floats_per_node` float32 outputs per node.
 std::uint64_t estimate_bytes(const GridSpec& spec, int floats_per_node) noexcept;
+
+/// "1.5 GiB" style formatting of a byte count, for messages.
+std::string format_bytes(std::uint64_t bytes);
+
+/// The one memory bound of every bake: an error "grid: 2.1 GiB needed for 1000 nodes,
+/// max_memory allows 1.0 GiB" when `need` bytes exceed `max_memory`; `what` names the
+/// grid's nodes ("nodes", "voxels"). Checked before anything is allocated.
+Result<void> check_memory(std::uint64_t need, const GridSpec& grid, const char* what,
+                          std::uint64_t max_memory);
 
 }  // namespace csef::baker

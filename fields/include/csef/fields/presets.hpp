@@ -1,14 +1,6 @@
-// The paper's default fields as named presets (section V and shared REFERENCE.md section 1).
+// The paper's default fields (section V and shared REFERENCE.md section 1) for every model:
+// each model's folder (models/<name>/presets.hpp) holds its own.
 #pragma once
 
-#include "csef/fields/csef.hpp"
-
-namespace csef::fields {
-
-/// 2-DoF planar arm: Ball around q_opt = (pi/4, -pi/3) with epsilon = 0.5, w = (1, 1).
-CsefDefinition paper_planar2_csef();
-
-/// 4-DoF upper limb: Point q_opt = (0, 0, 0, pi/6), w = (1, 1, 1, 2) (REBA risk levels).
-CsefDefinition paper_upper_limb4_csef();
-
-}  // namespace csef::fields
+#include "csef/fields/models/planar2/presets.hpp"
+#include "csef/fields/models/upper_limb4/presets.hpp"

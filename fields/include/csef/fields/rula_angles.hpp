@@ -28,8 +28,8 @@
 
 #include <Eigen/Core>
 
+#include "csef/fields/models/upper_limb4/upper_limb4.hpp"
 #include "csef/fields/rula_options.hpp"
-#include "csef/fields/upper_limb.hpp"
 #include "csef/runtime/result.hpp"
 
 namespace csef::fields {

@@ -14,8 +14,8 @@
 #pragma once
 
 #include "csef/fields/joint_vector.hpp"
+#include "csef/fields/models/upper_limb4/upper_limb4.hpp"
 #include "csef/fields/rula_options.hpp"
-#include "csef/fields/upper_limb.hpp"
 #include "csef/runtime/result.hpp"
 
 namespace csef::fields {

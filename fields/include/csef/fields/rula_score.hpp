@@ -11,9 +11,9 @@
 // table C's row (8+ -> 8), B + muscle use + force its column (7+ -> 7).
 #pragma once
 
+#include "csef/fields/models/upper_limb4/upper_limb4.hpp"
 #include "csef/fields/rula_angles.hpp"
 #include "csef/fields/rula_options.hpp"
-#include "csef/fields/upper_limb.hpp"
 #include "csef/runtime/result.hpp"
 
 namespace csef::fields {

@@ -24,9 +24,9 @@
 
 #include <Eigen/Core>
 
+#include "csef/fields/models/upper_limb4/upper_limb4.hpp"
 #include "csef/fields/rula_angles.hpp"
 #include "csef/fields/rula_options.hpp"
-#include "csef/fields/upper_limb.hpp"
 #include "csef/runtime/result.hpp"
 
 namespace csef::fields {
@@ -63,6 +63,12 @@ std::array<double, 3> rula_hand_centres_m(double midline_m, double side_threshol
 /// Errors: non-finite q, invalid options.
 Result<RulaSurrogate> rula_surrogate(const UpperLimb4& model, const UpperLimb4::Joints& q,
                                      const RulaOptions& options = {});
+
+/// The level function of the assessor's region Omega = {q : surrogate(q) <= tau}:
+/// surrogate(q) - tau (RULA score units) at q (rad, the first 4 entries). NaN if the surrogate
+/// fails (non-finite q or invalid options), which bake_level_region reports naming the node.
+double rula_level(const UpperLimb4& model, const RulaOptions& options, double tau,
+                  const JointVector& q) noexcept;
 
 /// The surrogate from already mapped inputs, with d_inputs (gradient stays zero).
 /// Errors: non-finite inputs, invalid options.

@@ -9,24 +9,19 @@
 #pragma once
 
 #include <string>
-#include <variant>
 
 #include "csef/fields/csef.hpp"
-#include "csef/fields/ik_swivel.hpp"
-#include "csef/fields/planar_arm.hpp"
+#include "csef/fields/model_registry.hpp"
+#include "csef/fields/models/upper_limb4/ik_swivel.hpp"
 #include "csef/fields/tsef_gradient.hpp"
-#include "csef/fields/upper_limb.hpp"
 
 namespace csef::fields {
-
-/// The kinematic model of a TSEF.
-using ArmModel = std::variant<PlanarArm2, UpperLimb4>;
 
 inline constexpr double kDefaultTsefPenalty = 1000.0;  ///< weighted rad
 inline constexpr int kDefaultSwivelSamples = 32;  ///< from the convergence check (docs/tsef.md)
 
 struct TsefDefinition {
-  ArmModel model;
+  ArmModel model;        ///< any registered model (model_registry.hpp)
   CsefDefinition field;  ///< f_e over the model's joints
   TaskVector p0;         ///< shoulder origin in the task frame (m), task_dim entries
   double penalty = kDefaultTsefPenalty;  ///< F_e of unreachable points (weighted rad)
@@ -40,11 +35,10 @@ struct TsefDefinition {
   int task_dim() const noexcept { return info().task_dim; }
 };
 
-/// Checks a definition: a valid CSEF with the model's dof, p0 with task_dim finite entries,
-/// positive segment lengths, finite penalty above max f_e over Omega_0, damping >= 0,
-/// swivel_samples in 16..1024, swivel_joint_step in [0.01, 1]; upper limb: shoulder limits spanning
-/// at most 2 pi and elbow limits within [-pi/2, pi/2] (so q4 is unique). Empty when valid, else one
-/// line.
+/// Checks a definition: a valid model (the model's own validate(), e.g. positive segment
+/// lengths), a valid CSEF with the model's dof, p0 with task_dim finite entries, finite
+/// penalty above max f_e over Omega_0, damping >= 0, swivel_samples in 16..1024,
+/// swivel_joint_step in [0.01, 1]. Empty when valid, else one line.
 std::string validate(const TsefDefinition& def);
 
 /// The axis-aligned box (m, task frame) holding every reachable point: p0 +- max reach.
@@ -92,6 +86,8 @@ class TsefSolver {
 
  private:
   TsefSample not_ok(TsefStatus status) const noexcept;
+  // The per-model minimisation over the IK branches, each in its model's folder
+  // (src/models/<name>/tsef_<name>.cpp); solve() dispatches to them in one std::visit.
   TsefSample solve_planar2(const PlanarArm2& arm, const Eigen::Vector2d& t) const noexcept;
   TsefSample solve_upper_limb(const UpperLimb4& arm, const Eigen::Vector3d& t) const noexcept;
 

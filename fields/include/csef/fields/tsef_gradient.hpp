@@ -13,16 +13,9 @@
 #include <Eigen/Core>
 
 #include "csef/fields/joint_vector.hpp"
+#include "csef/fields/task_vector.hpp"
 
 namespace csef::fields {
-
-inline constexpr int kMaxTaskDim = 3;
-
-/// A task-space vector (m), 1..3 entries, no heap allocation.
-using TaskVector = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kMaxTaskDim, 1>;
-/// A task-by-joint Jacobian (m/rad), no heap allocation.
-using TaskJacobian =
-    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, kMaxTaskDim, kMaxDof>;
 
 /// Default damping lambda (m): 1 mm, against singular values of ~0.1-1 m for human arms,
 /// so the bias away from singularities is below 1e-4 relative.

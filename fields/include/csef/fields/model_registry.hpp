@@ -1,0 +1,62 @@
+// The registry of kinematic models: the one place that knows which models exist and maps a
+// config's or a file's model name ("planar2", "upper_limb4") to the model. Everything else
+// reaches a model through ArmModel and the functions below, never by comparing names.
+// Adding a model (docs/extending.md): its type in ArmModel and one line in
+// model_registry.cpp; the shared property suite (tests/fields/test_models.cpp) then runs it.
+#pragma once
+
+#include <span>
+#include <string>
+#include <string_view>
+#include <variant>
+
+#include "csef/fields/csef.hpp"
+#include "csef/fields/kinematic_model.hpp"
+#include "csef/fields/models/planar2/planar_arm2.hpp"
+#include "csef/fields/models/upper_limb4/upper_limb4.hpp"
+
+namespace csef::fields {
+
+/// A model of any registered type: a value, copied freely, visited without allocation.
+using ArmModel = std::variant<PlanarArm2, UpperLimb4>;
+
+/// What the toolkit knows about a registered model before one is built.
+struct ModelEntry {
+  std::string_view name;  ///< the name of configs and files (M::kName)
+  int dof = 0;
+  int task_dim = 0;
+  bool has_sides = false;             ///< left arm by sagittal mirror; "subject.arm = both" allowed
+  bool sized_by_subject = false;      ///< segments from the subject (recorded in every file)
+  bool rula = false;                  ///< the RULA assessor scores it (rula_score.hpp)
+  int default_grid_points = 0;        ///< joint-space nodes per axis of a default bake
+  double default_task_spacing = 0.0;  ///< task-space voxel size of a default bake (m)
+  CsefDefinition (*paper_csef)() = nullptr;  ///< the paper's field over the model's joints
+  /// The model for a subject (segments, side, joint limits); errors are one line.
+  Result<ArmModel> (*from_subject)(const Subject&) = nullptr;
+  /// The model from its recorded parameters and joint limits (rad).
+  Result<ArmModel> (*from_parameters)(const ModelParameters&, const JointVector& lower,
+                                      const JointVector& upper) = nullptr;
+};
+
+/// Every registered model, in registration order.
+std::span<const ModelEntry> registered_models() noexcept;
+/// The entry named `name`, or nullptr.
+const ModelEntry* find_model(std::string_view name) noexcept;
+/// The entry of a model's type.
+const ModelEntry& model_entry(const ArmModel& model) noexcept;
+/// "planar2 or upper_limb4": the names of the registered models that pass `filter`, for
+/// messages that list the accepted values.
+std::string model_names(bool (*filter)(const ModelEntry&) = nullptr);
+
+/// The ArmModel faces of the KinematicModel interface (units as there).
+const ModelInfo& info(const ArmModel& model) noexcept;
+Side side(const ArmModel& model) noexcept;
+double reach(const ArmModel& model) noexcept;
+Result<void> validate(const ArmModel& model);
+ModelParameters parameters(const ArmModel& model);
+/// FK (m) at q (rad, dof entries; the caller checks the size).
+TaskVector fk(const ArmModel& model, const JointVector& q) noexcept;
+/// The analytic Jacobian (m/rad, task_dim x dof) at q (rad).
+TaskJacobian jacobian(const ArmModel& model, const JointVector& q) noexcept;
+
+}  // namespace csef::fields
