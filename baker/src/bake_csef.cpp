@@ -11,7 +11,7 @@ namespace csef::baker {
 
 Result<BakedField> bake_csef(const fields::CsefDefinition& field, const GridSpec& grid,
                              const BakeOptions& options) {
-  if (const std::string bad = fields::validate(field); !bad.empty()) return make_error(bad);
+  if (Result<void> ok = fields::validate(field); !ok) return make_error(ok.error());
   const int d = grid.dim();
   if (d != field.dim())
     return make_error("grid: " + std::to_string(d) + " axes but the field has " +

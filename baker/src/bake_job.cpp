@@ -52,7 +52,7 @@ Result<fields::TsefDefinition> tsef_definition(const BakeJob& job, fields::Side 
   }
   def.p0 = fields::TaskVector(static_cast<Eigen::Index>(job.p0.size()));
   for (std::size_t i = 0; i < job.p0.size(); ++i) def.p0[static_cast<Eigen::Index>(i)] = job.p0[i];
-  if (std::string bad = fields::validate(def); !bad.empty()) return make_error(bad);
+  if (Result<void> ok = fields::validate(def); !ok) return make_error(ok.error());
   return def;
 }
 
@@ -60,18 +60,18 @@ Result<std::vector<CsefArmBake>> bake_csef_job(const BakeJob& job, const BakeOpt
   std::vector<CsefArmBake> bakes;
   for (fields::Side side : job.arms) {
     Result<fields::ArmModel> model = arm_model(job, side);
-    if (!model) return make_error(job.path + ": " + model.error());
+    if (!model) return with_context(job.path, model);
     const fields::ModelInfo& info = fields::info(model.value());
     Result<GridSpec> grid = make_grid(info.lower, info.upper, job.points);
-    if (!grid) return make_error(job.path + ": " + grid.error());
+    if (!grid) return with_context(job.path, grid);
     CsefArmBake b;
     b.side = side;
     b.model = model.value();
     b.csef = job.csef;
     const fields::UpperLimb4* arm = nullptr;
-    if (job.q_opt_from_assessor || job.region_from_assessor) {
+    if (job.q_opt_from_assessor || job.region_from_assessor()) {
       Result<const fields::UpperLimb4*> a = assessed_arm(job, b.model);
-      if (!a) return make_error(job.path + ": " + a.error());
+      if (!a) return with_context(job.path, a);
       arm = a.value();
       // The region's most ergonomic posture, recorded (and the centre of a point/ball region).
       Result<fields::JointVector> q =
@@ -80,7 +80,7 @@ Result<std::vector<CsefArmBake>> bake_csef_job(const BakeJob& job, const BakeOpt
       b.csef.region.center = q.value();
     }
     Result<BakedField> baked = make_error("unreachable");
-    if (job.region_from_assessor) {
+    if (job.region_from_assessor()) {
       const AssessorRegion assessor = *job.assessor;
       baked = bake_level_region(
           [&](const fields::JointVector& q) {
@@ -90,7 +90,7 @@ Result<std::vector<CsefArmBake>> bake_csef_job(const BakeJob& job, const BakeOpt
     } else {
       baked = bake_csef(b.csef, grid.value(), options);
     }
-    if (!baked) return make_error(job.path + ": " + baked.error());
+    if (!baked) return with_context(job.path, baked);
     b.field = std::move(baked.value());
     bakes.push_back(std::move(b));
   }
@@ -101,11 +101,11 @@ Result<std::vector<TsefArmBake>> bake_tsef_job(const BakeJob& job, const TsefBak
   std::vector<TsefArmBake> bakes;
   for (fields::Side side : job.arms) {
     Result<fields::TsefDefinition> def = tsef_definition(job, side);
-    if (!def) return make_error(job.path + ": " + def.error());
+    if (!def) return with_context(job.path, def);
     Result<GridSpec> grid = tsef_grid(def.value(), job.spacing);
-    if (!grid) return make_error(job.path + ": " + grid.error());
+    if (!grid) return with_context(job.path, grid);
     Result<TsefBake> bake = bake_tsef(def.value(), grid.value(), options);
-    if (!bake) return make_error(job.path + ": " + bake.error());
+    if (!bake) return with_context(job.path, bake);
     bakes.push_back({side, std::move(bake.value())});
   }
   return bakes;

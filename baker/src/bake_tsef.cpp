@@ -12,7 +12,7 @@
 namespace csef::baker {
 
 Result<GridSpec> tsef_grid(const fields::TsefDefinition& def, double spacing) {
-  if (const std::string bad = fields::validate(def); !bad.empty()) return make_error(bad);
+  if (Result<void> ok = fields::validate(def); !ok) return make_error(ok.error());
   const double h = spacing;
   if (!(h > 0.0) || !std::isfinite(h))
     return make_error("spacing: must be positive and finite (m)");

@@ -22,7 +22,7 @@ FieldSample centred(const CsefDefinition& f, const JointVector& q, double epsilo
     s.closest = c + d * (epsilon / r);
     return s;
   }
-  s.closest = q;  // inside (or on) Omega
+  s.closest = q;                   // inside (or on) Omega
   if (!f.signed_inside) return s;  // flat zero inside: gradient 0 is exact
   s.value = r - epsilon;           // minus the distance to the sphere
   if (r > 0.0) {
@@ -87,36 +87,31 @@ FieldSample evaluate(const CsefDefinition& field, const JointVector& q) noexcept
       s = centred(field, q, 0.0);
       if (s.value == 0.0) s.status = FieldStatus::GradientUndefined;  // the cone's apex
       return s;
-    case RegionKind::Ball: return centred(field, q, field.region.epsilon);
-    case RegionKind::Box: return boxed(field, q);
+    case RegionKind::Ball:
+      return centred(field, q, field.region.epsilon);
+    case RegionKind::Box:
+      return boxed(field, q);
+    case RegionKind::LevelSet:
+      break;  // no closed form: baked by the distance transform
   }
+  s.gradient = JointVector::Zero(field.dim());
+  s.closest = JointVector::Zero(field.dim());
+  s.status = FieldStatus::InvalidInput;
   return s;
 }
 
-std::string validate(const CsefDefinition& field) {
+Result<void> validate(const CsefDefinition& field) {
   const int n = field.dim();
-  if (n < 1 || n > kMaxDof) return "weights: " + std::to_string(n) + " entries, need 1 to 7";
+  if (n < 1 || n > kMaxDof)
+    return make_error("weights: " + std::to_string(n) + " entries, need 1 to 7");
   for (int i = 0; i < n; ++i) {
     if (!(field.weights[i] > 0.0) || !std::isfinite(field.weights[i]))
-      return "weights: entry " + std::to_string(i + 1) + " must be positive and finite";
+      return make_error("weights: entry " + std::to_string(i + 1) + " must be positive and finite");
   }
-  const Region& r = field.region;
-  if (r.kind == RegionKind::Box) {
-    if (r.lower.size() != n || r.upper.size() != n)
-      return "region box: lower/upper need " + std::to_string(n) + " entries";
-    for (int i = 0; i < n; ++i) {
-      if (!std::isfinite(r.lower[i]) || !std::isfinite(r.upper[i]) || r.lower[i] > r.upper[i])
-        return "region box: axis " + std::to_string(i + 1) + " needs finite lower <= upper";
-    }
-    return {};
-  }
-  if (r.center.size() != n)
-    return "q_opt: " + std::to_string(r.center.size()) + " entries, weights have " +
-           std::to_string(n);
-  if (!r.center.allFinite()) return "q_opt: entries must be finite";
-  if (r.kind == RegionKind::Ball && !(r.epsilon >= 0.0 && std::isfinite(r.epsilon)))
-    return "epsilon: must be finite and >= 0";
-  return {};
+  if (!is_analytic(field.region.kind))
+    return make_error(
+        "region assessor: no closed-form distance (bake it with baker::bake_level_region)");
+  return validate(field.region, n);
 }
 
 }  // namespace csef::fields

@@ -9,8 +9,9 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// max f_e over the box Omega_0: every region's weighted distance is convex in q, so its
-// maximum over a box is attained at a vertex.
+// max f_e over the box Omega_0. Relies on convexity: an analytic region (point, ball, box;
+// region.hpp) is convex in the weighted metric, so its distance is a convex function of q and
+// its maximum over a box is attained at a vertex.
 double max_field_on_limits(const CsefDefinition& f, const ModelInfo& info) {
   const int n = info.dof;
   double best = -kInf;
@@ -26,27 +27,28 @@ double max_field_on_limits(const CsefDefinition& f, const ModelInfo& info) {
 
 const ModelInfo& TsefDefinition::info() const noexcept { return fields::info(model); }
 
-std::string validate(const TsefDefinition& def) {
-  if (Result<void> ok = validate(def.model); !ok) return ok.error();
+Result<void> validate(const TsefDefinition& def) {
+  if (Result<void> ok = validate(def.model); !ok) return ok;
   const ModelInfo& info = def.info();
-  if (std::string bad = validate(def.field); !bad.empty()) return "tsef field: " + bad;
+  if (Result<void> ok = validate(def.field); !ok) return with_context("tsef field", ok);
   if (def.field.dim() != info.dof)
-    return "tsef field: " + std::to_string(def.field.dim()) + " joints but " + info.name + " has " +
-           std::to_string(info.dof);
+    return make_error("tsef field: " + std::to_string(def.field.dim()) + " joints but " +
+                      info.name + " has " + std::to_string(info.dof));
   if (def.p0.size() != info.task_dim || !def.p0.allFinite())
-    return "p0: needs " + std::to_string(info.task_dim) + " finite entries (m), got " +
-           std::to_string(def.p0.size());
+    return make_error("p0: needs " + std::to_string(info.task_dim) + " finite entries (m), got " +
+                      std::to_string(def.p0.size()));
   if (!(def.damping >= 0.0) || !std::isfinite(def.damping))
-    return "damping: must be finite and >= 0 (m)";
+    return make_error("damping: must be finite and >= 0 (m)");
   if (def.swivel_samples < kMinSwivelSamples || def.swivel_samples > kMaxSwivelSamples)
-    return "swivel_samples: " + std::to_string(def.swivel_samples) + ", need 16 to 1024";
+    return make_error("swivel_samples: " + std::to_string(def.swivel_samples) +
+                      ", need 16 to 1024");
   if (!(def.swivel_joint_step >= 0.01 && def.swivel_joint_step <= 1.0))
-    return "swivel_joint_step: must be in [0.01, 1] rad";
-  if (!std::isfinite(def.q_fill)) return "q_fill: must be finite";
+    return make_error("swivel_joint_step: must be in [0.01, 1] rad");
+  if (!std::isfinite(def.q_fill)) return make_error("q_fill: must be finite");
   const double f_max = max_field_on_limits(def.field, info);
   if (!std::isfinite(def.penalty) || !(def.penalty > f_max))
-    return "penalty: must be finite and above max f_e over the joint limits (" +
-           std::to_string(f_max) + ")";
+    return make_error("penalty: must be finite and above max f_e over the joint limits (" +
+                      std::to_string(f_max) + ")");
   return {};
 }
 
@@ -58,7 +60,7 @@ void reach_box(const TsefDefinition& def, TaskVector& lower, TaskVector& upper) 
 
 TsefSolver::TsefSolver(TsefDefinition def)
     : def_(std::move(def)),
-      error_(validate(def_)),
+      error_(validate(def_).error()),
       sweep_(def_.swivel_samples, def_.swivel_joint_step) {}
 
 TsefSample TsefSolver::not_ok(TsefStatus status) const noexcept {

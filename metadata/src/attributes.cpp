@@ -23,13 +23,17 @@ void append_provenance(std::vector<formats::Attribute>& a, const baker::BakeJob&
   a.push_back({kConfigText, c.text});
 }
 
+void append_parameters(std::vector<formats::Attribute>& a,
+                       const fields::ModelParameters& parameters) {
+  for (const fields::ModelParameter& p : parameters)
+    a.push_back(
+        {p.name, std::visit([](const auto& v) { return formats::AttributeValue(v); }, p.value)});
+}
+
 void append_model(std::vector<formats::Attribute>& a, const baker::BakeJob& c,
                   const fields::ArmModel& model) {
   if (fields::model_entry(model).sized_by_subject) a.push_back({kSubjectHeight, c.subject.height});
-  for (fields::ModelParameter& p : fields::parameters(model))
-    a.push_back({std::move(p.name),
-                 std::visit([](auto&& v) { return formats::AttributeValue(std::move(v)); },
-                            std::move(p.value))});
+  append_parameters(a, fields::parameters(model));
 }
 
 Result<std::vector<double>> numbers_attribute(const formats::FieldFile& file,

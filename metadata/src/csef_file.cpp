@@ -10,7 +10,6 @@ namespace csef::metadata {
 formats::FieldFile make_csef_file(const baker::BakeJob& c, baker::CsefArmBake used) {
   const fields::ModelInfo& model = fields::info(used.model);
   baker::BakedField& baked = used.field;
-  const bool from_assessor = c.region_from_assessor;
   formats::FieldFile f;
   f.kind = "csef";
   const int d = baked.grid.dim();
@@ -36,9 +35,10 @@ formats::FieldFile make_csef_file(const baker::BakeJob& c, baker::CsefArmBake us
   if (fields::model_entry(used.model).sized_by_subject) append_model(a, c, used.model);
   a.push_back({kTask, c.task});
   if (!c.targets.empty()) a.push_back({kTaskTargets, c.targets});
-  if (from_assessor) {
+  const fields::Region& region = e.region;
+  a.push_back({kRegion, std::string(fields::to_string(region.kind))});
+  if (region.kind == fields::RegionKind::LevelSet) {
     const fields::RulaOptions& o = c.assessor->rula;
-    a.push_back({kRegion, std::string("assessor")});
     a.push_back({kAssessor, c.assessor->name});
     a.push_back({kAssessorDefinition,
                  std::string("Omega = {q : RULA surrogate score(q) <= tau}, distance by an exact "
@@ -55,18 +55,9 @@ formats::FieldFile make_csef_file(const baker::BakeJob& c, baker::CsefArmBake us
              static_cast<double>(o.muscle_use_a), static_cast<double>(o.force_a),
              static_cast<double>(o.neck), static_cast<double>(o.trunk), static_cast<double>(o.legs),
              static_cast<double>(o.muscle_use_b), static_cast<double>(o.force_b)}});
-  } else {
-    a.push_back({kRegion, std::string(fields::to_string(e.region.kind))});
   }
   if (c.q_opt_from_assessor) a.push_back({kQOptSource, std::string("assessor")});
-  if (e.region.kind != fields::RegionKind::Box || from_assessor)
-    a.push_back({kQOpt, fields::to_std_vector(e.region.center)});
-  if (!from_assessor && e.region.kind == fields::RegionKind::Ball)
-    a.push_back({kEpsilon, e.region.epsilon});
-  if (!from_assessor && e.region.kind == fields::RegionKind::Box) {
-    a.push_back({kBoxLower, fields::to_std_vector(e.region.lower)});
-    a.push_back({kBoxUpper, fields::to_std_vector(e.region.upper)});
-  }
+  append_parameters(a, fields::region_parameters(region));
   a.push_back({kWeights, fields::to_std_vector(e.weights)});
   a.push_back({kSigned, static_cast<std::int64_t>(e.signed_inside ? 1 : 0)});
   a.push_back({kGridSpacing, baked.grid.spacing()});
@@ -105,44 +96,26 @@ Result<fields::RulaOptions> rula_options_from_file(const formats::FieldFile& fil
 
 Result<fields::CsefDefinition> csef_from_file(const formats::FieldFile& file, int dof) {
   const auto d = static_cast<std::size_t>(dof > 0 ? dof : static_cast<int>(file.axes.size()));
-  auto joints = [&](const std::string& name) -> Result<fields::JointVector> {
-    Result<std::vector<double>> v = numbers_attribute(file, name);
-    if (!v) return make_error(v.error());
-    if (v->size() != d)
-      return make_error("attribute '" + name + "' has " + std::to_string(v->size()) +
-                        " entries, the field has " + std::to_string(d) + " joints");
-    return fields::to_joint_vector(*v);
-  };
   fields::CsefDefinition e;
   Result<std::string> region = string_attribute(file, kRegion);
   if (!region) return make_error(region.error());
-  Result<fields::JointVector> w = joints(kWeights);
+  Result<std::vector<double>> w = numbers_attribute(file, kWeights);
   if (!w) return make_error(w.error());
-  e.weights = w.value();
-  if (region.value() == "box") {
-    Result<fields::JointVector> lo = joints(kBoxLower), hi = joints(kBoxUpper);
-    if (!lo) return make_error(lo.error());
-    if (!hi) return make_error(hi.error());
-    e.region = fields::Region::box(lo.value(), hi.value());
-  } else if (region.value() == "point" || region.value() == "ball") {
-    Result<fields::JointVector> c = joints(kQOpt);
-    if (!c) return make_error(c.error());
-    double eps = 0.0;
-    if (region.value() == "ball") {
-      Result<std::vector<double>> ev = numbers_attribute(file, kEpsilon);
-      if (!ev) return make_error(ev.error());
-      if (ev->size() != 1) return make_error("attribute 'epsilon' must be one number");
-      eps = ev->front();
-    }
-    e.region = region.value() == "ball" ? fields::Region::ball(c.value(), eps)
-                                        : fields::Region::point(c.value());
-  } else {
+  if (w->size() != d)
+    return make_error("attribute 'weights' has " + std::to_string(w->size()) +
+                      " entries, the field has " + std::to_string(d) + " joints");
+  e.weights = fields::to_joint_vector(*w);
+  const std::optional<fields::RegionKind> kind = fields::region_kind_from_string(region.value());
+  if (!kind || !fields::is_analytic(*kind))
     return make_error("attribute 'region' = '" + region.value() + "' is not point, ball or box");
-  }
+  Result<fields::Region> r =
+      fields::region_from_parameters(model_parameters_from_file(file), *kind, static_cast<int>(d));
+  if (!r) return make_error(r.error());
+  e.region = r.value();
   Result<std::vector<double>> s = numbers_attribute(file, kSigned);
   if (!s) return make_error(s.error());
   e.signed_inside = !s->empty() && s->front() != 0.0;
-  if (std::string bad = fields::validate(e); !bad.empty()) return make_error(bad);
+  if (Result<void> ok = fields::validate(e); !ok) return make_error(ok.error());
   return e;
 }
 

@@ -62,15 +62,12 @@ formats::FieldFile make_tsef_file(const baker::BakeJob& c, const baker::TsefArmB
   a.push_back({kDamping, d.damping});
   a.push_back({kSwivelSamples, static_cast<std::int64_t>(d.swivel_samples)});
   a.push_back({kRegion, std::string(fields::to_string(d.field.region.kind))});
-  if (d.field.region.kind != fields::RegionKind::Box)
-    a.push_back({kQOpt, fields::to_std_vector(d.field.region.center)});
+  // q_opt_source follows q_opt (or the region's kind for a box), as files always had it.
+  const fields::ModelParameters region = fields::region_parameters(d.field.region);
+  const auto q_opt_end = region.begin() + (!region.empty() && region.front().name == kQOpt);
+  append_parameters(a, {region.begin(), q_opt_end});
   if (c.q_opt_from_assessor) a.push_back({kQOptSource, std::string("assessor")});
-  if (d.field.region.kind == fields::RegionKind::Ball)
-    a.push_back({kEpsilon, d.field.region.epsilon});
-  if (d.field.region.kind == fields::RegionKind::Box) {
-    a.push_back({kBoxLower, fields::to_std_vector(d.field.region.lower)});
-    a.push_back({kBoxUpper, fields::to_std_vector(d.field.region.upper)});
-  }
+  append_parameters(a, {q_opt_end, region.end()});
   a.push_back({kWeights, fields::to_std_vector(d.field.weights)});
   a.push_back({kSigned, static_cast<std::int64_t>(d.field.signed_inside ? 1 : 0)});
   a.push_back({kGridSpacing, b.grid.spacing()});
@@ -97,7 +94,7 @@ Result<fields::TsefDefinition> tsef_definition_from_file(const formats::FieldFil
   def.p0 = fields::TaskVector(static_cast<Eigen::Index>(p0->size()));
   for (std::size_t i = 0; i < p0->size(); ++i) def.p0[static_cast<Eigen::Index>(i)] = (*p0)[i];
   def.penalty = penalty->front();
-  if (std::string bad = fields::validate(def); !bad.empty()) return make_error(bad);
+  if (Result<void> ok = fields::validate(def); !ok) return make_error(ok.error());
   return def;
 }
 

@@ -43,8 +43,8 @@ TEST_CASE("paper presets have the paper's parameters") {
   CHECK(p4.region.kind == RegionKind::Point);
   CHECK(p4.weights[3] == 2.0);
   CHECK(p4.region.center[3] == std::numbers::pi / 6);
-  CHECK(validate(p2).empty());
-  CHECK(validate(p4).empty());
+  CHECK(validate(p2).ok());
+  CHECK(validate(p4).ok());
 }
 
 TEST_CASE("ball region: value equals brute-force min over a sampled boundary (2-D)") {
@@ -162,8 +162,8 @@ TEST_CASE("invalid input: non-finite q or wrong dimension") {
   CHECK(evaluate(f, vec({0.0, 0.0, 0.0})).status == FieldStatus::InvalidInput);
   CsefDefinition bad = f;
   bad.weights[1] = -1;
-  CHECK(validate(bad) == "weights: entry 2 must be positive and finite");
+  CHECK(validate(bad).error() == "weights: entry 2 must be positive and finite");
   bad = f;
   bad.region.epsilon = std::nan("");
-  CHECK(!validate(bad).empty());
+  CHECK(!validate(bad).ok());
 }

@@ -144,20 +144,20 @@ TEST_CASE("ik planar2: both branches reach the target") {
 TEST_CASE("tsef: bad definitions and inputs are rejected in one line") {
   TsefDefinition d = paper_planar2_tsef();
   d.penalty = 1.0;  // below max f_e over [-pi, pi]^2
-  CHECK(validate(d).find("penalty") == 0);
+  CHECK(validate(d).error().find("penalty") == 0);
   d = paper_planar2_tsef();
   d.p0 = TaskVector::Zero(3);
-  CHECK(validate(d).find("p0") == 0);
+  CHECK(validate(d).error().find("p0") == 0);
   d = paper_planar2_tsef();
   d.field = paper_upper_limb4_csef();
-  CHECK(validate(d).find("tsef field") == 0);
+  CHECK(validate(d).error().find("tsef field") == 0);
   d = paper_upper_limb4_tsef();
   d.swivel_samples = 3;
-  CHECK(validate(d).find("swivel_samples") == 0);
+  CHECK(validate(d).error().find("swivel_samples") == 0);
   d = paper_upper_limb4_tsef();
   d.damping = -1.0;
-  CHECK(validate(d).find("damping") == 0);
-  for (const auto& e : {validate(d)}) CHECK(e.find('\n') == std::string::npos);
+  CHECK(validate(d).error().find("damping") == 0);
+  for (const auto& e : {validate(d).error()}) CHECK(e.find('\n') == std::string::npos);
   const TsefSolver bad(d);
   CHECK_FALSE(bad.ok());
   CHECK(bad.solve(TaskVector::Zero(3)).status == TsefStatus::InvalidInput);

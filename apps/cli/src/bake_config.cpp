@@ -135,7 +135,7 @@ std::optional<Error> read_tsef(const Reader& r, BakeConfig& c) {
   const fields::ModelEntry& model = *fields::find_model(c.model);
   const auto task_dim = static_cast<std::size_t>(model.task_dim);
   if (r.has("grid.points")) return r.bad("grid.points", "a tsef grid is set by grid.spacing (m)");
-  if (c.region_from_assessor)
+  if (c.region_from_assessor())
     return r.bad("task.region", "a tsef needs an analytic region (point, ball or box); "
                                 "use task.q_opt = assessor for the assessor's optimum");
   c.spacing = model.default_task_spacing;
@@ -249,11 +249,10 @@ Result<BakeConfig> load_bake_config(const std::string& path) {
   }
   if (r.has("task.region")) {
     const std::string kind(trim(r.raw("task.region")));
-    if (kind == "point") c.csef.region.kind = fields::RegionKind::Point;
-    else if (kind == "ball") c.csef.region.kind = fields::RegionKind::Ball;
-    else if (kind == "box") c.csef.region.kind = fields::RegionKind::Box;
-    else if (kind == "assessor") c.assessor = AssessorConfig{}, c.region_from_assessor = true;
-    else return r.bad("task.region", "unknown region (expected point, ball, box or assessor)");
+    const std::optional<fields::RegionKind> k = fields::region_kind_from_string(kind);
+    if (!k) return r.bad("task.region", "unknown region (expected point, ball, box or assessor)");
+    c.csef.region.kind = *k;
+    if (*k == fields::RegionKind::LevelSet) c.assessor = AssessorConfig{};
   } else if (!have_preset) {
     return r.missing("task.region", "point, ball or box, or task.preset = paper");
   }
@@ -296,7 +295,7 @@ Result<BakeConfig> load_bake_config(const std::string& path) {
         return r.bad("task.box_upper", "below task.box_lower on joint " + std::to_string(i + 1));
   }
   if (kind == fields::RegionKind::Ball && !have_preset && !r.has("task.epsilon") &&
-      !c.region_from_assessor)
+      !c.region_from_assessor())
     return r.missing("task.epsilon", "a ball region needs its radius");
   if (kind != fields::RegionKind::Box && !have_preset && !r.has("task.q_opt") && !c.assessor)
     return r.missing("task.q_opt", "a point or ball region needs its centre");

@@ -34,12 +34,16 @@ struct BakeJob {
   fields::Subject subject;
   std::string task = "default";
   fields::CsefDefinition csef;
-  /// Set when the region is the assessor's (region_from_assessor) or q_opt is its optimum
-  /// (q_opt_from_assessor). With region_from_assessor csef.region is unused and the field is
-  /// the distance transform of the assessor's region (csef.weights and signed_inside apply).
+  /// Set when the region is the assessor's level set (csef.region.kind ==
+  /// RegionKind::LevelSet: the field is the distance transform of {surrogate <= tau}, with
+  /// csef.weights and signed_inside) or q_opt is its optimum (q_opt_from_assessor).
   std::optional<AssessorRegion> assessor;
-  bool region_from_assessor = false;
   bool q_opt_from_assessor = false;  ///< the surrogate's minimum as q_opt
+
+  /// The region is the assessor's level set.
+  bool region_from_assessor() const noexcept {
+    return csef.region.kind == fields::RegionKind::LevelSet;
+  }
   std::vector<fields::Side> arms;    ///< one bake per arm (right, left for "both")
   std::vector<double> targets;       ///< task-space points (m), task_dim per point
   std::vector<int> points;           ///< per-axis node counts (kind csef)

@@ -5,10 +5,10 @@
 // boundary inside Omega, so the gradient stays informative there (it points outward).
 #pragma once
 
-#include <string>
 
 #include "csef/fields/joint_vector.hpp"
 #include "csef/fields/region.hpp"
+#include "csef/runtime/result.hpp"
 
 namespace csef::fields {
 
@@ -34,11 +34,13 @@ struct FieldSample {
   FieldStatus status = FieldStatus::Ok;
 };
 
-/// Evaluates f_e and its gradient at q (rad). Never throws, never allocates.
+/// Evaluates f_e and its gradient at q (rad). Never throws, never allocates. A level-set
+/// region (no closed form) answers InvalidInput.
 FieldSample evaluate(const CsefDefinition& field, const JointVector& q) noexcept;
 
-/// Checks a definition: matching dimensions (1..7), positive finite weights, epsilon >= 0,
-/// lower <= upper. Returns an empty string when valid, else one line naming the fault.
-std::string validate(const CsefDefinition& field);
+/// Checks a definition: matching dimensions (1..7), positive finite weights, an analytic
+/// region (point, ball, box) valid by validate(Region, dim). The error is one line naming
+/// the fault.
+Result<void> validate(const CsefDefinition& field);
 
 }  // namespace csef::fields

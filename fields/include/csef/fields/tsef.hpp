@@ -38,8 +38,8 @@ struct TsefDefinition {
 /// Checks a definition: a valid model (the model's own validate(), e.g. positive segment
 /// lengths), a valid CSEF with the model's dof, p0 with task_dim finite entries, finite
 /// penalty above max f_e over Omega_0, damping >= 0, swivel_samples in 16..1024,
-/// swivel_joint_step in [0.01, 1]. Empty when valid, else one line.
-std::string validate(const TsefDefinition& def);
+/// swivel_joint_step in [0.01, 1]. The error is one line.
+Result<void> validate(const TsefDefinition& def);
 
 /// The axis-aligned box (m, task frame) holding every reachable point: p0 +- max reach.
 void reach_box(const TsefDefinition& def, TaskVector& lower, TaskVector& upper);

@@ -35,6 +35,10 @@ Result<fields::ArmModel> arm_from_file(const formats::FieldFile& file);
 void append_model(std::vector<formats::Attribute>& attributes, const baker::BakeJob& job,
                   const fields::ArmModel& model);
 
+/// Appends named values (model or region parameters) as attributes of the same names.
+void append_parameters(std::vector<formats::Attribute>& attributes,
+                       const fields::ModelParameters& parameters);
+
 /// Appends what made a file: tool, tool_version, created_utc, config_file, config_text
 /// (the job's path and text).
 void append_provenance(std::vector<formats::Attribute>& attributes, const baker::BakeJob& job);

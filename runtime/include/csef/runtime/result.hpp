@@ -61,4 +61,11 @@ class [[nodiscard]] Result<void> {
 /// Convenience: return make_error("file.h5: not an HDF5 file");
 inline Error make_error(std::string message) { return Error{std::move(message)}; }
 
+/// The error of a failed result with "context: " in front, for passing a callee's one line
+/// up with what the caller was doing: `if (!r) return with_context(path, r);`.
+template <class T>
+Error with_context(const std::string& context, const Result<T>& failed) {
+  return make_error(context.empty() ? failed.error() : context + ": " + failed.error());
+}
+
 }  // namespace csef
