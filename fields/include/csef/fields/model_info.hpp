@@ -10,7 +10,7 @@
 namespace csef::fields {
 
 struct ModelInfo {
-  std::string name;                          ///< "planar2" or "upper_limb4"
+  std::string name;                          ///< the model's registered name (model_registry.hpp)
   int dof = 0;                               ///< joint-space dimension
   int task_dim = 0;                          ///< task-space dimension of the end point (2 or 3)
   std::vector<std::string> joint_names;      ///< short names, also HDF5 axis names ("q1"...)

@@ -1,4 +1,5 @@
-// The mapping from the 4-DoF upper limb's joint angles (upper_limb.hpp) to RULA's inputs.
+// The mapping from the 4-DoF upper limb's joint angles (models/upper_limb4/upper_limb4.hpp)
+// to RULA's inputs.
 //
 // With u the upper arm's unit direction (shoulder to elbow) in the unmirrored right-arm
 // frame, split into forward u_f = sin q2, lateral-outward u_l = sin q1 cos q2 and downward
