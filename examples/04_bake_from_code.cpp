@@ -29,8 +29,8 @@ int main(int argc, char** argv) {
   fields::CsefDefinition field;
   field.region = fields::Region::ball(q_opt, 0.5);  // epsilon in weighted rad
   field.weights = w;
-  if (const std::string bad = fields::validate(field); !bad.empty())
-    return std::fprintf(stderr, "definition: %s\n", bad.c_str()), 1;
+  if (Result<void> valid = fields::validate(field); !valid)
+    return std::fprintf(stderr, "definition: %s\n", valid.error().c_str()), 1;
 
   // 2. The grid: 61 x 61 nodes over the joint limits (6 degrees apart).
   fields::JointVector lower(2), upper(2);

@@ -6,7 +6,7 @@
 
 #include <nlopt.hpp>
 
-#include "csef/fields/ik_planar2.hpp"
+#include "csef/fields/models/planar2/ik_planar2.hpp"
 #include "csef/planner/detail/potential_step.hpp"
 #include "plan_builder.hpp"
 

@@ -6,7 +6,7 @@
 
 #include <boost/math/tools/minima.hpp>
 
-#include "csef/fields/ik_planar2.hpp"
+#include "csef/fields/models/planar2/ik_planar2.hpp"
 
 namespace csef::planner {
 

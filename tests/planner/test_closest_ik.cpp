@@ -7,7 +7,7 @@
 #include <numbers>
 #include <random>
 
-#include "csef/fields/ik_planar2.hpp"
+#include "csef/fields/models/planar2/ik_planar2.hpp"
 #include "csef/planner/closest_ik.hpp"
 
 using namespace csef;

@@ -45,7 +45,7 @@ std::string mismatch(const BakeConfig& a, const BakeConfig& b) {
       (a.subject.upper && !same(*a.subject.upper, *b.subject.upper)))
     return "subject.lower/upper";
   const fields::Region &ra = a.csef.region, &rb = b.csef.region;
-  if (a.region_from_assessor != b.region_from_assessor || ra.kind != rb.kind) return "task.region";
+  if (a.region_from_assessor() != b.region_from_assessor() || ra.kind != rb.kind) return "task.region";
   if (ra.kind != fields::RegionKind::Box &&
       (!same(ra.center, rb.center) || ra.epsilon != rb.epsilon))
     return "task.q_opt/epsilon";

@@ -4,10 +4,10 @@
 #include <cmath>
 #include <variant>
 
-#include "csef/cli/bake_job.hpp"
-#include "csef/cli/tsef_job.hpp"
+#include "csef/baker/bake_job.hpp"
 #include "csef/fields/tsef.hpp"
 #include "csef/formats/hdf5_io.hpp"
+#include "csef/metadata/job_files.hpp"
 #include "csef/planner/arm.hpp"
 #include "csef/planner/case2.hpp"
 #include "csef/planner/ptp_planner.hpp"
@@ -74,7 +74,7 @@ PlanSession::~PlanSession() = default;
 
 Result<std::unique_ptr<PlanSession>> PlanSession::create(const ExperimentConfig& config,
                                                          bool quiet) {
-  if (config.csef.region_from_assessor)
+  if (config.csef.region_from_assessor())
     return make_error(config.csef.path +
                       ": task.region = assessor: the planners' metrics need an analytic region "
                       "(point, ball or box)");
@@ -82,12 +82,12 @@ Result<std::unique_ptr<PlanSession>> PlanSession::create(const ExperimentConfig&
   s->config = config;
   baker::BakeOptions bo;
   bo.quiet = quiet;
-  Result<std::vector<BakeProduct>> c = bake_job(config.csef, "", bo);
+  Result<std::vector<metadata::BakeProduct>> c = metadata::csef_job_files(config.csef, "", bo);
   if (!c) return make_error(c.error());
   s->csef_file = std::move(c->front().file);
   baker::TsefBakeOptions to;
   to.quiet = quiet;
-  Result<std::vector<TsefProduct>> t = tsef_job(config.tsef, "", to);
+  Result<std::vector<metadata::TsefProduct>> t = metadata::tsef_job_files(config.tsef, "", to);
   if (!t) return make_error(t.error());
   s->tsef_file = std::move(t->front().file);
   Result<runtime::AnyGrid> grid = formats::to_runtime_grid(s->csef_file);
@@ -96,7 +96,8 @@ Result<std::unique_ptr<PlanSession>> PlanSession::create(const ExperimentConfig&
   Result<planner::TsefGraph> g = tsef_graph(s->tsef_file);
   if (!g) return make_error(config.tsef.path + ": " + g.error());
   s->graph = std::move(g.value());
-  Result<fields::TsefDefinition> def = tsef_definition(config.tsef, config.tsef.arms.front());
+  Result<fields::TsefDefinition> def =
+      baker::tsef_definition(config.tsef, config.tsef.arms.front());
   if (!def) return make_error(def.error());
   s->definition = def.value();
   s->ik = std::make_unique<fields::TsefSolver>(s->definition);

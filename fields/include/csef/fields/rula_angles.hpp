@@ -1,4 +1,5 @@
-// The mapping from the 4-DoF upper limb's joint angles (upper_limb.hpp) to RULA's inputs.
+// The mapping from the 4-DoF upper limb's joint angles (models/upper_limb4/upper_limb4.hpp)
+// to RULA's inputs.
 //
 // With u the upper arm's unit direction (shoulder to elbow) in the unmirrored right-arm
 // frame, split into forward u_f = sin q2, lateral-outward u_l = sin q1 cos q2 and downward
@@ -28,8 +29,8 @@
 
 #include <Eigen/Core>
 
+#include "csef/fields/models/upper_limb4/upper_limb4.hpp"
 #include "csef/fields/rula_options.hpp"
-#include "csef/fields/upper_limb.hpp"
 #include "csef/runtime/result.hpp"
 
 namespace csef::fields {

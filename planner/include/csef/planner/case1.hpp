@@ -10,9 +10,9 @@
 #pragma once
 
 #include "csef/fields/joint_vector.hpp"
-#include "csef/fields/planar_arm.hpp"
+#include "csef/fields/models/planar2/planar_arm2.hpp"
 #include "csef/fields/tsef_gradient.hpp"
-#include "csef/fields/upper_limb.hpp"
+#include "csef/fields/models/upper_limb4/upper_limb4.hpp"
 #include "csef/planner/plan.hpp"
 #include "csef/runtime/grid.hpp"
 

@@ -7,9 +7,9 @@
 
 #include <Eigen/Core>
 
-#include "csef/fields/ik_swivel.hpp"
-#include "csef/fields/planar_arm.hpp"
-#include "csef/fields/upper_limb.hpp"
+#include "csef/fields/models/upper_limb4/ik_swivel.hpp"
+#include "csef/fields/models/planar2/planar_arm2.hpp"
+#include "csef/fields/models/upper_limb4/upper_limb4.hpp"
 
 namespace csef::planner {
 

@@ -9,8 +9,8 @@
 
 #include <Eigen/Core>
 
-#include "csef/fields/planar_arm.hpp"
-#include "csef/fields/upper_limb.hpp"
+#include "csef/fields/models/planar2/planar_arm2.hpp"
+#include "csef/fields/models/upper_limb4/upper_limb4.hpp"
 #include "csef/planner/plan.hpp"
 #include "csef/runtime/grid.hpp"
 
