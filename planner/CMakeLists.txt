@@ -18,7 +18,7 @@ install(TARGETS csef_planner EXPORT csefTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp")
 # The baselines (TSEF A*, PTP minimum-jerk) and their pieces.
 target_sources(csef_planner PRIVATE
   src/min_jerk.cpp
