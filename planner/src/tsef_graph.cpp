@@ -39,22 +39,23 @@ std::size_t TsefGraph::nearest(const fields::TaskVector& p) const noexcept {
   return i;
 }
 
-std::string validate(const TsefGraph& g) {
+Result<void> validate(const TsefGraph& g) {
   if (g.dim() != 2 && g.dim() != 3)
-    return "TSEF graph: " + std::to_string(g.dim()) + " axes, need 2 or 3";
+    return make_error("TSEF graph: " + std::to_string(g.dim()) + " axes, need 2 or 3");
   for (int d = 0; d < g.dim(); ++d)
-    if (!g.axes[d].valid()) return "TSEF graph: axis " + std::to_string(d + 1) + " is invalid";
+    if (!g.axes[d].valid())
+      return make_error("TSEF graph: axis " + std::to_string(d + 1) + " is invalid");
   if (g.dof < 1 || g.dof > fields::kMaxDof)
-    return "TSEF graph: dof " + std::to_string(g.dof) + ", need 1..7";
+    return make_error("TSEF graph: dof " + std::to_string(g.dof) + ", need 1..7");
   const std::size_t n = g.voxel_count();
   if (g.value.size() != n || g.reachable.size() != n ||
       g.q_star.size() != n * static_cast<std::size_t>(g.dof))
-    return "TSEF graph: layer sizes do not match " + std::to_string(n) + " voxels";
+    return make_error("TSEF graph: layer sizes do not match " + std::to_string(n) + " voxels");
   for (std::size_t i = 0; i < n; ++i)
     if (!std::isfinite(g.value[i]))
-      return "TSEF graph: F_e of voxel " + std::to_string(i) + " is not finite";
+      return make_error("TSEF graph: F_e of voxel " + std::to_string(i) + " is not finite");
   for (const float v : g.q_star)
-    if (!std::isfinite(v)) return "TSEF graph: q_star has a non-finite entry";
+    if (!std::isfinite(v)) return make_error("TSEF graph: q_star has a non-finite entry");
   return {};
 }
 

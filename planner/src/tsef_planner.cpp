@@ -32,7 +32,8 @@ Plan tsef(const TsefGraph& g, AstarSearch& search, const Model& arm,
     return finish(PlanStatus::InvalidInput, "start posture, target or p0 has NaN/inf");
   if (!(o.jump_rad > 0.0) || !(o.search.lambda >= 0.0) || !std::isfinite(o.search.lambda))
     return finish(PlanStatus::InvalidInput, "tsef options: need jump_rad > 0 and lambda >= 0");
-  if (const std::string e = validate(g); !e.empty()) return finish(PlanStatus::InvalidInput, e);
+  if (Result<void> valid = validate(g); !valid)
+    return finish(PlanStatus::InvalidInput, valid.error());
   if (g.dof != A::kDof || g.dim() != A::kTaskDim)
     return finish(PlanStatus::InvalidInput, "TSEF graph has " + std::to_string(g.dim()) +
                                                 " axes and " + std::to_string(g.dof) +

@@ -191,7 +191,7 @@ TEST_CASE("4-DoF: PTP follows the line and TSEF A* (26-connected) reaches the ta
   auto bake = baker::bake_tsef(def, baker::default_tsef_grid(def, 0.08).value(), to);
   REQUIRE(bake.ok());
   planner::TsefGraph g{bake->grid.axes, bake->dof, bake->value, bake->reachable, bake->q_star};
-  REQUIRE(planner::validate(g).empty());
+  REQUIRE(planner::validate(g).ok());
 
   const Eigen::Vector3d p0 = Eigen::Vector3d::Zero();
   const Eigen::Vector4d q0(0.2, 0.3, 0.1, 0.2);

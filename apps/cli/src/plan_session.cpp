@@ -45,7 +45,7 @@ Result<planner::TsefGraph> tsef_graph(const formats::FieldFile& f) {
   g.q_star = q->data;
   g.reachable.reserve(reach->data.size());
   for (float v : reach->data) g.reachable.push_back(v != 0.0f ? 1 : 0);
-  if (const std::string e = planner::validate(g); !e.empty()) return make_error(e);
+  if (Result<void> valid = planner::validate(g); !valid) return make_error(valid.error());
   return g;
 }
 

@@ -11,6 +11,7 @@
 #include "csef/fields/joint_vector.hpp"
 #include "csef/fields/tsef_gradient.hpp"
 #include "csef/runtime/axis.hpp"
+#include "csef/runtime/result.hpp"
 
 namespace csef::planner {
 
@@ -32,7 +33,7 @@ struct TsefGraph {
 };
 
 /// Checks the graph: 2 or 3 valid axes, dof 1..7, layer sizes = voxels (x dof), finite
-/// values. Empty when valid, else one line naming the fault.
-std::string validate(const TsefGraph& graph);
+/// values. An error is one line naming the fault.
+Result<void> validate(const TsefGraph& graph);
 
 }  // namespace csef::planner
