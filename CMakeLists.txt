@@ -38,6 +38,7 @@ option(CSEF_WERROR "Treat warnings as errors" OFF)
 set(CSEF_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined")
 
 include(cmake/csef_warnings.cmake)
+include(cmake/csef_add_library.cmake)
 
 # Only what the chosen parts need is looked for: the runtime (and fields) need Eigen alone.
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

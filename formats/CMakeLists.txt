@@ -2,39 +2,28 @@
 # in src/*.cpp, one concept per file. HDF5 is a PRIVATE dependency: it appears neither in the
 # public headers nor in the link interface, so consumers of csef::formats need only
 # csef::runtime. The OctoMap trees of a TSEF are further sources below (OctoMap private too).
-add_library(csef_formats
-  # the in-memory model and its validation
-  src/field_file.cpp
-  src/validate.cpp
-  src/checksum.cpp
-  # HDF5 building blocks
-  src/hdf5_error.cpp
-  src/attributes.cpp
-  src/chunking.cpp
-  src/atomic_file.cpp
-  src/open_file.cpp
-  # the csef HDF5 schema
-  src/schema_writer.cpp
-  src/read_helpers.cpp
-  src/axis_reader.cpp
-  src/layer_reader.cpp
-  src/schema_reader.cpp
-  src/write_field.cpp
-  src/file_sizes.cpp
-  src/runtime_grid.cpp)
-add_library(csef::formats ALIAS csef_formats)
-set_target_properties(csef_formats PROPERTIES
-  EXPORT_NAME formats
-  OUTPUT_NAME csef_formats
-  VERSION ${PROJECT_VERSION}
-  SOVERSION ${PROJECT_VERSION_MAJOR})
-target_include_directories(csef_formats
-  PUBLIC
-    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
-  PRIVATE
-    ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(csef_formats PUBLIC csef::runtime)
+csef_add_library(formats VERSIONED
+  SOURCES
+    # the in-memory model and its validation
+    src/field_file.cpp
+    src/validate.cpp
+    src/checksum.cpp
+    # HDF5 building blocks
+    src/hdf5_error.cpp
+    src/attributes.cpp
+    src/chunking.cpp
+    src/atomic_file.cpp
+    src/open_file.cpp
+    # the csef HDF5 schema
+    src/schema_writer.cpp
+    src/read_helpers.cpp
+    src/axis_reader.cpp
+    src/layer_reader.cpp
+    src/schema_reader.cpp
+    src/write_field.cpp
+    src/file_sizes.cpp
+    src/runtime_grid.cpp
+  PUBLIC csef::runtime)
 
 # HDF5 C + high level (H5DS dimension scales): imported targets when FindHDF5 provides them
 # (CMake >= 3.19), the classic variables otherwise. PRIVATE: a shared csef_formats carries
@@ -46,7 +35,6 @@ else()
   target_compile_definitions(csef_formats PRIVATE ${HDF5_DEFINITIONS})
   target_link_libraries(csef_formats PRIVATE ${HDF5_HL_LIBRARIES} ${HDF5_C_LIBRARIES})
 endif()
-csef_target_warnings(csef_formats)
 
 # OctoMap trees of the task-space field (docs/octomap.md): the csef::ErgoOcTree and a stock
 # ColorOcTree. OctoMap is PRIVATE, like HDF5: no public header includes it and the exported
@@ -62,10 +50,3 @@ target_sources(csef_formats PRIVATE
   src/octomap_read.cpp
   src/octomap_stats.cpp)
 target_link_libraries(csef_formats PRIVATE octomap octomath)
-
-install(TARGETS csef_formats EXPORT csefTargets
-  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
-  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
-  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-# Only include/ is public; src/*.hpp are internal and never installed.
-install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp")
