@@ -25,6 +25,9 @@
 #include "csef/fields/presets.hpp"
 #include "csef/runtime/grid.hpp"
 
+// The counting operator new is this program's own short copy, not the tests' csef_alloc_counter
+// library: an example links only what an outside project gets from find_package(csef), so it
+// stays a standalone program a reader can copy.
 namespace {
 std::atomic<long> g_allocations{0};  // every operator new of the program
 }  // namespace

@@ -19,6 +19,9 @@ function(csef_add_test name)
   catch_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES TIMEOUT 600)
 endfunction()
 
+# csef_alloc_counter: counting global operator new/delete for allocation-free tests.
+add_subdirectory(support)
+
 # The tests of the parts that are built (CSEF_BUILD_*). The baker's and the tool's tests
 # bake through the tool's library, so they need the full build.
 add_subdirectory(runtime)

@@ -3,5 +3,5 @@ csef_add_test(planner_tests
     test_bimanual.cpp
   LIBS csef::planner csef::baker)
 # Replaces the global operator new/delete, so it must be an executable of its own.
-csef_add_test(planner_alloc_tests SOURCES test_online_alloc.cpp LIBS csef::planner)
+csef_add_test(planner_alloc_tests SOURCES test_online_alloc.cpp LIBS csef::planner csef_alloc_counter)
 csef_add_test(planner_baseline_tests SOURCES test_min_jerk.cpp test_closest_ik.cpp test_astar.cpp test_baselines.cpp LIBS csef::planner csef::baker)

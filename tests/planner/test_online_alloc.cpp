@@ -1,62 +1,22 @@
-// OnlinePlanner::step allocates nothing: every global operator new/delete is replaced by a
-// counting one (so this is an executable of its own, like tests/runtime/test_alloc_free.cpp)
-// and none may run while step() is called. No assertions inside the counted window.
-#include <atomic>
-#include <cstdlib>
-#include <new>
+// OnlinePlanner::step allocates nothing: csef_alloc_counter replaces every global operator
+// new/delete by a counting one (so this is an executable of its own, like
+// tests/runtime/test_alloc_free.cpp) and none may run while step() is called. No assertions
+// inside the counted window.
+#include <cmath>
 
 #include <catch2/catch.hpp>
 
+#include "alloc_counter.hpp"
 #include "csef/fields/presets.hpp"
 #include "csef/planner/online.hpp"
 #include "planner_test_util.hpp"
-
-namespace {
-std::atomic<long> g_allocations{0};
-void* counted_alloc(std::size_t size, std::size_t align = 0) noexcept {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (size == 0) size = 1;
-  if (align <= alignof(std::max_align_t)) return std::malloc(size);
-  return std::aligned_alloc(align, (size + align - 1) / align * align);
-}
-// Not inline std::free in each operator delete: GCC then warns of a mismatched new/delete.
-void counted_free(void* p) noexcept {
-  if (p != nullptr) std::free(p);
-}
-void* throwing_alloc(std::size_t size, std::size_t align = 0) {
-  void* p = counted_alloc(size, align);
-  if (p == nullptr) throw std::bad_alloc();
-  return p;
-}
-}  // namespace
-
-void* operator new(std::size_t n) { return throwing_alloc(n); }
-void* operator new[](std::size_t n) { return throwing_alloc(n); }
-void* operator new(std::size_t n, const std::nothrow_t&) noexcept { return counted_alloc(n); }
-void* operator new[](std::size_t n, const std::nothrow_t&) noexcept { return counted_alloc(n); }
-void* operator new(std::size_t n, std::align_val_t a) {
-  return throwing_alloc(n, static_cast<std::size_t>(a));
-}
-void* operator new[](std::size_t n, std::align_val_t a) {
-  return throwing_alloc(n, static_cast<std::size_t>(a));
-}
-void operator delete(void* p) noexcept { counted_free(p); }
-void operator delete[](void* p) noexcept { counted_free(p); }
-void operator delete(void* p, std::size_t) noexcept { counted_free(p); }
-void operator delete[](void* p, std::size_t) noexcept { counted_free(p); }
-void operator delete(void* p, std::align_val_t) noexcept { counted_free(p); }
-void operator delete[](void* p, std::align_val_t) noexcept { counted_free(p); }
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept { counted_free(p); }
-void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { counted_free(p); }
 
 using namespace csef;
 
 namespace {
 template <class Body>
 long allocations_during(Body&& body) {
-  const long a0 = g_allocations.load();
-  body();
-  return g_allocations.load() - a0;
+  return test::count_allocations(std::forward<Body>(body)).allocations;
 }
 }  // namespace
 

@@ -14,4 +14,4 @@ csef_add_test(runtime_tests
 # Replaces the global operator new/delete, so it must be an executable of its own.
 csef_add_test(runtime_alloc_tests
   SOURCES test_alloc_free.cpp
-  LIBS csef::runtime)
+  LIBS csef::runtime csef_alloc_counter)

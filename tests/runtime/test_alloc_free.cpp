@@ -1,88 +1,25 @@
-// The query path allocates nothing. This executable replaces every global operator new and
-// delete with counting versions (so it is separate from runtime_tests) and asserts that
-// none runs while grids are queried. Catch2 itself allocates, so the counted window holds
-// no assertions: results are checked after it closes.
-#include <atomic>
-#include <cstdlib>
+// The query path allocates nothing. This executable links csef_alloc_counter, which replaces
+// every global operator new and delete with counting versions (so it is separate from
+// runtime_tests), and asserts that none runs while grids are queried. Catch2 itself
+// allocates, so the counted window holds no assertions: results are checked after it closes.
 #include <limits>
 #include <new>
 
 #include <catch2/catch.hpp>
 
+#include "alloc_counter.hpp"
 #include "csef/runtime/any_grid.hpp"
 #include "test_util.hpp"
-
-namespace {
-
-std::atomic<long> g_allocations{0};
-std::atomic<long> g_deallocations{0};
-
-void* counted_alloc(std::size_t size, std::size_t align = 0) noexcept {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (size == 0) size = 1;
-  if (align <= alignof(std::max_align_t)) return std::malloc(size);
-  return std::aligned_alloc(align, (size + align - 1) / align * align);
-}
-
-void counted_free(void* p) noexcept {
-  if (p == nullptr) return;
-  g_deallocations.fetch_add(1, std::memory_order_relaxed);
-  std::free(p);
-}
-
-void* throwing_alloc(std::size_t size, std::size_t align = 0) {
-  void* p = counted_alloc(size, align);
-  if (p == nullptr) throw std::bad_alloc();
-  return p;
-}
-
-}  // namespace
-
-// All replaceable allocation functions ([new.delete]): plain, array, nothrow, aligned.
-void* operator new(std::size_t n) { return throwing_alloc(n); }
-void* operator new[](std::size_t n) { return throwing_alloc(n); }
-void* operator new(std::size_t n, const std::nothrow_t&) noexcept { return counted_alloc(n); }
-void* operator new[](std::size_t n, const std::nothrow_t&) noexcept { return counted_alloc(n); }
-void* operator new(std::size_t n, std::align_val_t a) {
-  return throwing_alloc(n, static_cast<std::size_t>(a));
-}
-void* operator new[](std::size_t n, std::align_val_t a) {
-  return throwing_alloc(n, static_cast<std::size_t>(a));
-}
-void* operator new(std::size_t n, std::align_val_t a, const std::nothrow_t&) noexcept {
-  return counted_alloc(n, static_cast<std::size_t>(a));
-}
-void* operator new[](std::size_t n, std::align_val_t a, const std::nothrow_t&) noexcept {
-  return counted_alloc(n, static_cast<std::size_t>(a));
-}
-void operator delete(void* p) noexcept { counted_free(p); }
-void operator delete[](void* p) noexcept { counted_free(p); }
-void operator delete(void* p, std::size_t) noexcept { counted_free(p); }
-void operator delete[](void* p, std::size_t) noexcept { counted_free(p); }
-void operator delete(void* p, const std::nothrow_t&) noexcept { counted_free(p); }
-void operator delete[](void* p, const std::nothrow_t&) noexcept { counted_free(p); }
-void operator delete(void* p, std::align_val_t) noexcept { counted_free(p); }
-void operator delete[](void* p, std::align_val_t) noexcept { counted_free(p); }
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept { counted_free(p); }
-void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { counted_free(p); }
-void operator delete(void* p, std::align_val_t, const std::nothrow_t&) noexcept { counted_free(p); }
-void operator delete[](void* p, std::align_val_t, const std::nothrow_t&) noexcept {
-  counted_free(p);
-}
 
 namespace csef::runtime::test {
 namespace {
 
-struct Window {
-  long allocations = 0, deallocations = 0;
-};
+using Window = csef::test::AllocationCount;
 
 // Runs `body` and returns the operator new/delete calls made meanwhile.
 template <class Body>
 Window count_during(Body&& body) {
-  const long a0 = g_allocations.load(), d0 = g_deallocations.load();
-  body();
-  return {g_allocations.load() - a0, g_deallocations.load() - d0};
+  return csef::test::count_allocations(std::forward<Body>(body));
 }
 
 TEST_CASE("the allocation counter sees every kind of new", "[runtime][realtime]") {
