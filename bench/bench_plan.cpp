@@ -2,7 +2,8 @@
 //   * 2-DoF Case 2 (the paper's arm and field, 181 x 181 bake, cubic Hermite lookups) on the
 //     four cases of Fig. 5 (configs/table1_2dof.ini) and on N seeded random start/target
 //     pairs, with the target posture from the exact solver and from a baked q* layer
-//     (2 cm voxels), and the TSEF A* baseline on the same 2 cm TSEF;
+//     (2 cm voxels), and the TSEF A* baseline on the same 2 cm TSEF; the random pairs also
+//     with the fixed step (max_step = step), for the adaptive step's ratio;
 //   * 4-DoF Case 2 (33^4 bake) on N random reachable targets;
 //   * the online step (2-DoF and 4-DoF), and one runtime lookup for scale.
 // Median of repeats per case; prints, never fails. Usage: bench_plan [random_cases] [repeats]
@@ -71,7 +72,7 @@ int main(int argc, char** argv) {
   const fields::TsefSolver ik2(def2);
   const auto& arm2 = std::get<fields::PlanarArm2>(def2.model);
   const runtime::Grid<2> grid2 = bake<2>(def2.field, arm2.info(), 181);
-  auto tspec = baker::default_tsef_grid(def2, 0.02);
+  auto tspec = baker::tsef_grid(def2, 0.02);
   baker::TsefBakeOptions to;
   to.quiet = true;
   auto tbake = baker::bake_tsef(def2, *tspec, to);
@@ -119,8 +120,12 @@ int main(int argc, char** argv) {
   // Random start/target pairs: start uniform in Omega_0, target FK of a uniform posture.
   std::mt19937_64 rng(1);
   std::uniform_real_distribution<double> u(-kPi, kPi);
-  std::vector<double> t2, t2b, t2_tsef;
-  int ok2 = 0;
+  std::vector<double> t2, t2b, t2_tsef, t2_fixed, n2, n2_fixed;
+  // The same plans with the fixed step everywhere (max_step = step), side by side: what the
+  // adaptive step (docs/planner.md, Case 2) saves.
+  planner::Case2Options fixed;
+  fixed.max_step = fixed.potential.step;
+  int ok2 = 0, ok2_fixed = 0;
   for (int i = 0; i < n_random; ++i) {
     const Eigen::Vector2d q0v(u(rng), u(rng)), qt(u(rng), u(rng));
     const fields::JointVector q0 = q0v;
@@ -129,6 +134,12 @@ int main(int argc, char** argv) {
     t2.push_back(planner::median_time(3, [&] { plan = planner::plan_case2(grid2, ik2, q0, p); }));
     t2b.push_back(planner::median_time(
         3, [&] { (void)planner::plan_case2(grid2, ik2, q0, p, {}, &*baked); }));
+    planner::Plan fixed_plan;
+    t2_fixed.push_back(planner::median_time(
+        3, [&] { fixed_plan = planner::plan_case2(grid2, ik2, q0, p, fixed); }));
+    n2.push_back(static_cast<double>(plan.size()));
+    n2_fixed.push_back(static_cast<double>(fixed_plan.size()));
+    ok2_fixed += fixed_plan.reached() ? 1 : 0;
     t2_tsef.push_back(planner::median_time(1, [&] {
       (void)planner::plan_tsef(graph, search, arm2, Eigen::Vector2d::Zero(), q0v, arm2.fk(qt));
     }));
@@ -139,6 +150,11 @@ int main(int argc, char** argv) {
       "TSEF A* median %.1f us; reached %d/%d\n",
       n_random, median(t2) * 1e6, percentile(t2, 0.9) * 1e6, median(t2b) * 1e6,
       median(t2_tsef) * 1e6, ok2, n_random);
+  std::printf(
+      "  random (%d), fixed step 0.01 rad: case2 median %.1f us (p90 %.1f), reached %d/%d; "
+      "median waypoints %.0f adaptive vs %.0f fixed; adaptive/fixed time %.2f\n",
+      n_random, median(t2_fixed) * 1e6, percentile(t2_fixed, 0.9) * 1e6, ok2_fixed, n_random,
+      median(n2), median(n2_fixed), median(t2) / median(t2_fixed));
 
   // ---- 4-DoF
   const fields::TsefDefinition def4 = fields::paper_upper_limb4_tsef();

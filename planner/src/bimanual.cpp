@@ -170,8 +170,12 @@ BimanualPlan plan_bimanual(const runtime::Grid<4>& left_field, const fields::Tse
   l.hi = upper_limits(*l.arm);
   r.lo = lower_limits(*r.arm);
   r.hi = upper_limits(*r.arm);
-  J ql = J(q0_l).cwiseMax(l.lo).cwiseMin(l.hi);
-  J qr = J(q0_r).cwiseMax(r.lo).cwiseMin(r.hi);
+  J ql = q0_l;
+  J qr = q0_r;
+  for (const std::string& e : {detail::check_limits(*l.arm, ql, "left start posture"),
+                               detail::check_limits(*r.arm, qr, "right start posture")}) {
+    if (!e.empty()) return finish(PlanStatus::InvalidInput, 0, "bimanual: " + e);
+  }
   const double d = std::isnan(o.d_task) ? (r.hand(qr) - l.hand(ql)).norm() : o.d_task;
   out.d_task = d;
   if (!(d > 0.0))

@@ -67,7 +67,10 @@ Plan case1(const runtime::Grid<Arm<Model>::kDof>& field, const Model& arm,
   b.set_timing(o.timing);
   const typename A::Joints lo = lower_limits(arm);
   const typename A::Joints hi = upper_limits(arm);
-  typename A::Joints q = typename A::Joints(q0_in).cwiseMax(lo).cwiseMin(hi);
+  typename A::Joints q = q0_in;
+  if (const std::string e = detail::check_limits(arm, q, "start posture q0"); !e.empty()) {
+    return b.finish(PlanStatus::InvalidInput, 0, "case 1: " + e);
+  }
   const typename A::Joints w_inv = w.cwiseInverse();
 
   runtime::Sample<D> s = field.sample(q);

@@ -1,5 +1,6 @@
 #include "csef/planner/case2.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <variant>
@@ -226,6 +227,9 @@ Plan walk(const runtime::Grid<Arm<Model>::kDof>& field, const Model& arm,
     return b.finish(PlanStatus::InvalidInput, 0,
                     "case 2: tol_m and tol_rad must be finite and >= 0, max_iterations >= 1");
   }
+  if (!(o.max_step >= 0.0) || !std::isfinite(o.max_step)) {
+    return b.finish(PlanStatus::InvalidInput, 0, "case 2: max_step must be finite and >= 0 (rad)");
+  }
   if (!detail::valid_timing(o.timing)) {
     return b.finish(PlanStatus::InvalidInput, 0,
                     "case 2: timing needs max_joint_speed > 0 (rad/s) and min_duration >= 0 (s)");
@@ -237,19 +241,29 @@ Plan walk(const runtime::Grid<Arm<Model>::kDof>& field, const Model& arm,
   // The goal point: the caller's target (Case 2), else FK of the target posture.
   const typename A::Task p =
       p_target ? typename A::Task(*p_target) : typename A::Task(p0 + A::fk(arm, q_d));
+  J q = q0_in;
+  if (const std::string e = detail::check_limits(arm, q, "start posture q0"); !e.empty()) {
+    return b.finish(PlanStatus::InvalidInput, 0, "case 2: " + e);
+  }
   b.plan().q_target = to_joint_vector(q_d);
-  J q = J(q0_in).cwiseMax(lo).cwiseMin(hi);
   // Each step closes at least ~0.3 a of the distance (docs/planner.md); 2 |q0 - q_d| / a
-  // waypoints cover a typical path without a reallocation.
+  // waypoints cover a typical path without a reallocation (with the fixed step a; the
+  // adaptive step needs fewer).
   b.reserve(static_cast<std::size_t>(
       std::min<double>(o.max_iterations, 2.0 * (q - q_d).norm() / o.potential.step) + 2.0));
   detail::Rng rng(o.potential.seed);
+  // The adaptive step (case2.hpp, Case2Options::max_step): the walk's waypoint count is what
+  // a plan costs, and far from q_d a longer step changes the path's shape little.
+  PotentialOptions po = o.potential;
+  const double a_min = o.potential.step;
+  const double a_max = std::max(o.max_step, a_min);
+  const double a_per_rad = a_min / o.potential.goal_radius;
   runtime::Sample<D> s = field.sample(q);
   b.add(q, s.value);
-  double best = (q - q_d).norm();
+  double dist = (q - q_d).norm();  // |q - q_d| of the current waypoint (rad)
+  double best = dist;
   int stalled = 0;
   for (int it = 0;; ++it) {
-    const double dist = (q - q_d).norm();
     if (dist <= o.tol_rad && (p0 + A::fk(arm, q) - p).norm() <= o.tol_m) {
       return b.finish(PlanStatus::Reached, it);
     }
@@ -258,12 +272,13 @@ Plan walk(const runtime::Grid<Arm<Model>::kDof>& field, const Model& arm,
                       "case 2: " + std::to_string(it) + " steps, still " + std::to_string(dist) +
                           " rad from the target posture");
     }
-    q = detail::potential_step<D>(q, q_d, s.gradient, lo, hi, o.potential, rng);
+    po.step = std::clamp(a_per_rad * dist, a_min, a_max);
+    q = detail::potential_step<D>(q, q_d, s.gradient, lo, hi, po, rng);
     s = field.sample(q);
     b.add(q, s.value);
-    const double d_new = (q - q_d).norm();
-    if (d_new < best - kProgress) {
-      best = d_new;
+    dist = (q - q_d).norm();
+    if (dist < best - kProgress) {
+      best = dist;
       stalled = 0;
     } else if (++stalled >= kStallSteps) {
       return b.finish(PlanStatus::Stuck, it + 1,

@@ -34,10 +34,10 @@ double min_jerk_phase(double tau) noexcept {
 
 namespace {
 
-// Safeguarded Newton on phase(tau) = s inside the bracket [lo, hi], from `guess`: a Newton
-// step that leaves the bracket (the derivative 30 tau^2 (1 - tau)^2 vanishes at both ends)
-// is replaced by bisection. Converges in a handful of steps from a nearby guess, where
-// plain bisection needs 50.
+// Safeguarded Halley iteration on phase(tau) = s inside the bracket [lo, hi], from `guess`:
+// phase' = 30 tau^2 (1 - tau)^2 and phase'' = 60 tau (1 - tau)(1 - 2 tau) are cheap, and the
+// cubic convergence needs two evaluations from a guess within ~1e-3, where Newton needs four.
+// A step that leaves the bracket (phase' vanishes at both ends) is replaced by bisection.
 double invert_phase(double s, double guess) noexcept {
   if (!(s > 0.0)) return 0.0;  // also NaN
   if (s >= 1.0) return 1.0;
@@ -45,17 +45,50 @@ double invert_phase(double s, double guess) noexcept {
   double hi = 1.0;
   double t = std::clamp(guess, 0.0, 1.0);
   for (int i = 0; i < 100; ++i) {
-    const double f = min_jerk_phase(t) - s;
+    const double f = t * t * t * (10.0 + t * (-15.0 + 6.0 * t)) - s;
     // 1e-13 in phase is < 1e-13 s on a path of up to 1000 s: far below any clock.
     if (std::abs(f) <= 1e-13) return t;
     (f < 0.0 ? lo : hi) = t;
-    const double d = 30.0 * t * t * (1.0 - t) * (1.0 - t);
-    double next = d > 0.0 ? t - f / d : 0.5 * (lo + hi);
+    const double u = 1.0 - t;
+    const double d1 = 30.0 * t * t * u * u;
+    const double d2 = 60.0 * t * u * (1.0 - 2.0 * t);
+    const double den = 2.0 * d1 * d1 - f * d2;
+    double next = den > 0.0 ? t - 2.0 * f * d1 / den : 0.5 * (lo + hi);
     if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
     if (std::abs(next - t) <= 1e-15 || hi - lo <= 1e-15) return next;
     t = next;
   }
   return t;
+}
+
+// Arc lengths s_k (rad, non-decreasing, finite) to time stamps t_k (s) in place.
+void arc_length_to_time(std::vector<double>& s, const TimingOptions& options) noexcept {
+  const std::size_t n = s.size();
+  if (n == 0) return;
+  const double s0 = s.front();
+  const double length = s.back() - s0;
+  // Peak of d/dt [L phase(t/T)] is L * 15/8 / T (at tau = 1/2).
+  const double duration = std::max(options.min_duration, 1.875 * length / options.max_joint_speed);
+  if (!(length > 0.0)) {
+    std::fill(s.begin(), s.end(), 0.0);
+    if (n > 1) s.back() = duration;
+    return;
+  }
+  // Warm start: tau_k is close to tau_{k-1}; extrapolating the last two (the arc length grows
+  // by similar steps) puts the guess within O(ds^2) of the root.
+  double tau = 0.0, tau_prev = 0.0, ds_prev = 0.0, s_prev = 0.0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const double sk = (s[k] - s0) / length;
+    const double ds = sk - s_prev;
+    const double guess = ds_prev > 0.0 ? tau + (tau - tau_prev) * (ds / ds_prev) : tau;
+    tau_prev = tau;
+    tau = invert_phase(sk, guess);
+    ds_prev = ds;
+    s_prev = sk;
+    s[k] = duration * tau;
+  }
+  s.front() = 0.0;
+  s.back() = duration;
 }
 
 }  // namespace
@@ -75,20 +108,8 @@ std::vector<double> time_stamps(const std::vector<double>& s, const TimingOption
   for (std::size_t k = 1; k < n; ++k) {
     if (!(s[k] >= s[k - 1])) return time;  // decreasing or NaN
   }
-  // Peak of d/dt [L phase(t/T)] is L * 15/8 / T (at tau = 1/2).
-  const double duration = std::max(options.min_duration, 1.875 * length / options.max_joint_speed);
-  time.resize(n, 0.0);
-  if (length <= 0.0) {
-    if (n > 1) time.back() = duration;
-    return time;
-  }
-  double tau = 0.0;  // warm start: tau_k is close to tau_{k-1}
-  for (std::size_t k = 0; k < n; ++k) {
-    tau = invert_phase((s[k] - s.front()) / length, tau);
-    time[k] = duration * tau;
-  }
-  time.front() = 0.0;
-  time.back() = duration;
+  time = s;
+  arc_length_to_time(time, options);
   return time;
 }
 
@@ -100,11 +121,16 @@ bool time_parametrise(Plan& plan, const TimingOptions& options) {
   }
   const std::size_t n = plan.q.size();
   if (n == 0) return true;
-  // Cumulative joint-space arc length (Euclidean, rad).
-  std::vector<double> s(n, 0.0);
-  for (std::size_t k = 1; k < n; ++k) s[k] = s[k - 1] + (plan.q[k] - plan.q[k - 1]).norm();
-  plan.time = time_stamps(s, options);
-  return plan.time.size() == n;
+  // Cumulative joint-space arc length (Euclidean, rad), converted in place.
+  plan.time.assign(n, 0.0);
+  for (std::size_t k = 1; k < n; ++k)
+    plan.time[k] = plan.time[k - 1] + (plan.q[k] - plan.q[k - 1]).norm();
+  if (!std::isfinite(plan.time.back())) {
+    plan.time.clear();
+    return false;
+  }
+  arc_length_to_time(plan.time, options);
+  return true;
 }
 
 }  // namespace csef::planner

@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <sstream>
 #include <string>
 
 #include "csef/planner/arm.hpp"
@@ -29,11 +30,22 @@ class PlanBuilder {
     plan_.f_e.push_back(f_e);
   }
 
-  /// The time parametrisation applied by finish() (checked by the caller first).
-  void set_timing(const TimingOptions& timing) { timing_ = timing; }
+  /// As add(), with the waypoint's own time stamp t (s), for a planner that times its path
+  /// itself (PTP: the hand's minimum-jerk clock); finish() then keeps these stamps.
+  void add(const typename A::Joints& q, double f_e, double t) {
+    add(q, f_e);
+    plan_.time.push_back(t);
+  }
+
+  /// The time parametrisation applied by finish() (checked by the caller first). Without
+  /// it finish() leaves plan().time as add() made it.
+  void set_timing(const TimingOptions& timing) {
+    timing_ = timing;
+    retime_ = true;
+  }
 
   Plan finish(PlanStatus status, int iterations, std::string message = {}) {
-    (void)time_parametrise(plan_, timing_);
+    if (retime_) (void)time_parametrise(plan_, timing_);
     plan_.status = status;
     plan_.iterations = iterations;
     plan_.message = std::move(message);
@@ -47,6 +59,7 @@ class PlanBuilder {
     plan_.q.reserve(n);
     plan_.hand.reserve(n);
     plan_.f_e.reserve(n);
+    plan_.time.reserve(n);
   }
 
   Plan& plan() { return plan_; }
@@ -57,6 +70,7 @@ class PlanBuilder {
   std::chrono::steady_clock::time_point start_;
   Plan plan_;
   TimingOptions timing_;
+  bool retime_ = false;
 };
 
 /// True for finite options with max_joint_speed > 0 and min_duration >= 0.
@@ -85,5 +99,25 @@ std::string check_field(const runtime::Grid<D>& field) {
 }
 
 std::string format_vector(const fields::JointVector& v);
+
+/// Empty when lo <= q <= hi (Omega_0, rad); else one line naming the first joint outside its
+/// limits, e.g. "start posture q0: joint 2 (q2) = 3.5 rad is outside its limits [-3.1, 3.1]
+/// rad". The offline planners reject such a start rather than clamp it: a plan that silently
+/// started elsewhere would not begin where the human is.
+template <class Model>
+std::string check_limits(const Model& arm, const typename Arm<Model>::Joints& q, const char* what) {
+  const fields::ModelInfo& info = arm.info();
+  for (int j = 0; j < Arm<Model>::kDof; ++j) {
+    if (q[j] >= info.lower[j] && q[j] <= info.upper[j]) continue;
+    std::ostringstream s;
+    s << what << ": joint " << j + 1;
+    if (static_cast<std::size_t>(j) < info.joint_names.size())
+      s << " (" << info.joint_names[j] << ')';
+    s << " = " << q[j] << " rad is outside its limits [" << info.lower[j] << ", " << info.upper[j]
+      << "] rad";
+    return s.str();
+  }
+  return {};
+}
 
 }  // namespace csef::planner::detail

@@ -1,13 +1,13 @@
 #include "csef/planner/ptp_planner.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <string>
 
 #include "csef/planner/arm.hpp"
 #include "csef/planner/closest_ik.hpp"
 #include "csef/planner/min_jerk.hpp"
+#include "plan_builder.hpp"
 
 namespace csef::planner {
 
@@ -24,16 +24,8 @@ Plan ptp(const runtime::Grid<Arm<Model>::kDof>& field, const Model& arm, const C
          const typename Arm<Model>::Task& p0, const typename Arm<Model>::Joints& q0,
          const typename Arm<Model>::Task& target, const PtpOptions& o) {
   using A = Arm<Model>;
-  const auto start_clock = std::chrono::steady_clock::now();
-  Plan plan;
-  plan.planner = "ptp_minjerk";
-  auto fail = [&](PlanStatus s, std::string why) {
-    plan.status = s;
-    plan.message = std::move(why);
-    plan.wall_time_s =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start_clock).count();
-    return plan;
-  };
+  detail::PlanBuilder<Model> b("ptp_minjerk", arm, p0);
+  auto fail = [&](PlanStatus s, std::string why) { return b.finish(s, 0, std::move(why)); };
   if (!q0.allFinite())
     return fail(PlanStatus::InvalidInput, "start posture has NaN/inf: " + vec(q0));
   if (!target.allFinite() || !p0.allFinite())
@@ -53,47 +45,37 @@ Plan ptp(const runtime::Grid<Arm<Model>::kDof>& field, const Model& arm, const C
   if (!ik(target - p0, q0).found)
     return fail(PlanStatus::Unreachable, "target " + vec(target) + " is out of reach");
 
+  // The path is timed by the hand's own minimum-jerk clock, so no set_timing: the builder
+  // keeps the stamps given to add().
   const double distance = (target - x0).norm();
   const double T = std::max(o.min_duration, 15.0 / 8.0 * distance / o.max_hand_speed);
   const auto n = static_cast<std::size_t>(o.waypoints);
-  plan.q.reserve(n);
-  plan.hand.reserve(n);
-  plan.time.reserve(n);
-  plan.f_e.reserve(n);
-  auto push = [&](const typename A::Joints& q, double t) {
-    plan.q.push_back(to_joint_vector(q));
-    plan.hand.push_back(to_task_vector(typename A::Task(p0 + A::fk(arm, q))));
-    plan.time.push_back(t);
-    plan.f_e.push_back(field.sample(q).value);
-  };
-  push(q0, 0.0);
+  b.reserve(n);
+  b.add(q0, field.sample(q0).value, 0.0);
   typename A::Joints q = q0;
   int branch = ik.branch_of(q0);
-  const fields::TaskVector a = to_task_vector(x0), b = to_task_vector(target);
+  std::vector<int>& jumps = b.plan().branch_jumps;
+  const fields::TaskVector a = to_task_vector(x0), bv = to_task_vector(target);
   for (std::size_t k = 1; k < n; ++k) {
     const double t = T * static_cast<double>(k) / static_cast<double>(n - 1);
-    const typename A::Task x = min_jerk_state(a, b, T, t).position.template head<A::kTaskDim>();
+    const typename A::Task x = min_jerk_state(a, bv, T, t).position.template head<A::kTaskDim>();
     const IkChoice<A::kDof> c = ik(x - p0, q);
     if (!c.found) {
-      plan.iterations = static_cast<int>(k);
-      return fail(PlanStatus::Unreachable,
-                  "the line leaves the reach at t = " + std::to_string(t) + " s, hand " + vec(x));
+      return b.finish(
+          PlanStatus::Unreachable, static_cast<int>(k),
+          "the line leaves the reach at t = " + std::to_string(t) + " s, hand " + vec(x));
     }
     if (c.branch != branch || (c.q - q).cwiseAbs().maxCoeff() > o.jump_rad)
-      plan.branch_jumps.push_back(static_cast<int>(k));
+      jumps.push_back(static_cast<int>(k));
     branch = c.branch;
     q = c.q;
-    push(q, t);
+    b.add(q, field.sample(q).value, t);
   }
-  plan.iterations = o.waypoints;
-  plan.status = plan.branch_jumps.empty() ? PlanStatus::Reached : PlanStatus::BranchJump;
-  if (!plan.branch_jumps.empty())
-    plan.message = std::to_string(plan.branch_jumps.size()) +
-                   " IK branch jump(s), the first at waypoint " +
-                   std::to_string(plan.branch_jumps.front());
-  plan.wall_time_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start_clock).count();
-  return plan;
+  if (jumps.empty()) return b.finish(PlanStatus::Reached, o.waypoints);
+  const std::string why = std::to_string(jumps.size()) +
+                          " IK branch jump(s), the first at waypoint " +
+                          std::to_string(jumps.front());
+  return b.finish(PlanStatus::BranchJump, o.waypoints, why);
 }
 
 }  // namespace

@@ -1,11 +1,11 @@
 #include "csef/planner/tsef_planner.hpp"
 
-#include <chrono>
 #include <cmath>
 #include <string>
 
 #include "csef/planner/arm.hpp"
 #include "csef/planner/closest_ik.hpp"
+#include "plan_builder.hpp"
 
 namespace csef::planner {
 
@@ -18,15 +18,10 @@ Plan tsef(const TsefGraph& g, AstarSearch& search, const Model& arm,
   using A = Arm<Model>;
   using Joints = typename A::Joints;
   using Task = typename A::Task;
-  const auto start_clock = std::chrono::steady_clock::now();
-  Plan plan;
-  plan.planner = "tsef_astar";
+  detail::PlanBuilder<Model> b("tsef_astar", arm, p0);
+  int iterations = 0;
   auto finish = [&](PlanStatus s, std::string why) {
-    plan.status = s;
-    plan.message = std::move(why);
-    plan.wall_time_s =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start_clock).count();
-    return plan;
+    return b.finish(s, iterations, std::move(why));
   };
   if (!q0.allFinite() || !target.allFinite() || !p0.allFinite())
     return finish(PlanStatus::InvalidInput, "start posture, target or p0 has NaN/inf");
@@ -52,7 +47,7 @@ Plan tsef(const TsefGraph& g, AstarSearch& search, const Model& arm,
     return finish(PlanStatus::NoPath, "the start hand position's voxel is marked unreachable");
 
   const AstarResult r = search.run(g, s, e, o.search);
-  plan.iterations = static_cast<int>(r.expansions);
+  iterations = static_cast<int>(r.expansions);
   if (r.status == AstarStatus::MaxExpansions)
     return finish(PlanStatus::MaxIterations,
                   "A* hit the expansion cap of " + std::to_string(o.search.max_expansions));
@@ -60,18 +55,20 @@ Plan tsef(const TsefGraph& g, AstarSearch& search, const Model& arm,
     return finish(PlanStatus::NoPath, "no path over the reachable voxels");
   if (r.status != AstarStatus::Found) return finish(PlanStatus::InvalidInput, "A* input");
 
-  plan.q.reserve(r.path.size() + 2);
+  // The found path is timed like the CSEF planners' paths (the default timing).
+  b.set_timing(TimingOptions{});
+  b.reserve(r.path.size() + 2);
+  const Plan& plan = b.plan();
+  std::vector<int>& jumps = b.plan().branch_jumps;
   auto push = [&](const Joints& q, double fe) {
     const int k = static_cast<int>(plan.q.size());
     if (k > 0) {
       const Joints prev = plan.q.back().template head<A::kDof>();
       if (ClosestIk<Model>::branch_of(q) != ClosestIk<Model>::branch_of(prev) ||
           (q - prev).cwiseAbs().maxCoeff() > o.jump_rad)
-        plan.branch_jumps.push_back(k);
+        jumps.push_back(k);
     }
-    plan.q.push_back(to_joint_vector(q));
-    plan.hand.push_back(to_task_vector(Task(p0 + A::fk(arm, q))));
-    plan.f_e.push_back(fe);
+    b.add(q, fe);
   };
   // The human starts where they are; the first voxel's q* may already be another branch.
   push(q0, g.value[s]);
@@ -79,13 +76,11 @@ Plan tsef(const TsefGraph& g, AstarSearch& search, const Model& arm,
   // The target itself, from the last voxel's posture.
   const IkChoice<A::kDof> last = ik(target - p0, plan.q.back().template head<A::kDof>());
   if (last.found) push(last.q, g.value[e]);
-  if (!time_parametrise(plan, {}))
-    return finish(PlanStatus::InvalidInput, "time parametrisation failed");
-  if (!plan.branch_jumps.empty())
+  if (!jumps.empty())
     return finish(PlanStatus::BranchJump,
-                  std::to_string(plan.branch_jumps.size()) +
+                  std::to_string(jumps.size()) +
                       " joint-space jump(s) between voxel postures, the first at waypoint " +
-                      std::to_string(plan.branch_jumps.front()));
+                      std::to_string(jumps.front()));
   return finish(PlanStatus::Reached, "");
 }
 

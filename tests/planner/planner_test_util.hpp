@@ -1,5 +1,6 @@
 // Test helpers: a CSEF sampled onto a runtime grid directly from fields::evaluate (values
-// and node gradients, cubic Hermite lookups), independent of the baker.
+// and node gradients, cubic Hermite lookups), independent of the baker; the planar arm's
+// 2-entry posture and task vectors; a plan's finiteness.
 #pragma once
 
 #include <array>
@@ -38,6 +39,19 @@ runtime::Grid<D> sample_grid(const fields::CsefDefinition& def, const fields::Jo
   return std::move(*g);
 }
 
+/// A planar-arm posture (rad) and hand point (m).
+inline fields::JointVector joints2(double q1, double q2) {
+  fields::JointVector q(2);
+  q << q1, q2;
+  return q;
+}
+inline fields::TaskVector task2(double x, double y) {
+  fields::TaskVector t(2);
+  t << x, y;
+  return t;
+}
+
+/// Every posture, hand point and f_e of the plan is finite.
 inline bool all_finite(const planner::Plan& p) {
   for (const auto& q : p.q)
     if (!q.allFinite()) return false;

@@ -14,6 +14,7 @@
 #include "csef/planner/closest_ik.hpp"
 #include "csef/planner/ptp_planner.hpp"
 #include "csef/planner/tsef_planner.hpp"
+#include "planner_test_util.hpp"
 
 using namespace csef;
 using planner::PlanStatus;
@@ -39,7 +40,7 @@ const planner::TsefGraph& tsef_graph() {
     const fields::TsefDefinition def = fields::paper_planar2_tsef();
     baker::TsefBakeOptions o;
     o.quiet = true;
-    auto bake = baker::bake_tsef(def, baker::default_tsef_grid(def, 0.05).value(), o);
+    auto bake = baker::bake_tsef(def, baker::tsef_grid(def, 0.05).value(), o);
     planner::TsefGraph g;
     g.axes = bake->grid.axes;
     g.dof = bake->dof;
@@ -49,12 +50,6 @@ const planner::TsefGraph& tsef_graph() {
     return g;
   }();
   return graph;
-}
-
-bool finite(const planner::Plan& p) {
-  for (std::size_t k = 0; k < p.size(); ++k)
-    if (!p.q[k].allFinite() || !p.hand[k].allFinite() || !std::isfinite(p.f_e[k])) return false;
-  return true;
 }
 
 }  // namespace
@@ -87,7 +82,7 @@ TEST_CASE("PTP: bad input is a status, never a crash or a NaN path") {
   const Eigen::Vector2d p0(0, 0), q0(0.2, 1.0);
   auto plan = [&](Eigen::Vector2d q, Eigen::Vector2d t, planner::PtpOptions o = {}) {
     const planner::Plan p = planner::plan_ptp(csef_grid(), arm, p0, q, t, o);
-    CHECK(finite(p));
+    CHECK(test::all_finite(p));
     CHECK(!p.message.empty());
     return p.status;
   };
@@ -115,7 +110,7 @@ TEST_CASE("TSEF A*: reaches the target over reachable voxels, postures from q*")
   const Eigen::Vector2d q0(std::numbers::pi / 4, -std::numbers::pi / 3);
   const Eigen::Vector2d target = arm.fk(Eigen::Vector2d(0.3, -1.3));
   const planner::Plan p = planner::plan_tsef(tsef_graph(), search, arm, p0, q0, target);
-  REQUIRE(finite(p));
+  REQUIRE(test::all_finite(p));
   REQUIRE(p.size() >= 3);
   CHECK((p.status == PlanStatus::Reached || p.status == PlanStatus::BranchJump));
   CHECK(p.q.front() == planner::to_joint_vector(q0));
@@ -153,7 +148,7 @@ TEST_CASE("TSEF A*: failures are statuses") {
   auto run = [&](const planner::TsefGraph& g, Eigen::Vector2d q, Eigen::Vector2d t,
                  planner::TsefPlannerOptions o = {}) {
     const planner::Plan p = planner::plan_tsef(g, search, arm, {0, 0}, q, t, o);
-    CHECK(finite(p));
+    CHECK(test::all_finite(p));
     CHECK(!p.message.empty());
     return p.status;
   };
@@ -188,7 +183,7 @@ TEST_CASE("4-DoF: PTP follows the line and TSEF A* (26-connected) reaches the ta
   const fields::TsefDefinition def = fields::paper_upper_limb4_tsef();
   baker::TsefBakeOptions to;
   to.quiet = true;
-  auto bake = baker::bake_tsef(def, baker::default_tsef_grid(def, 0.08).value(), to);
+  auto bake = baker::bake_tsef(def, baker::tsef_grid(def, 0.08).value(), to);
   REQUIRE(bake.ok());
   planner::TsefGraph g{bake->grid.axes, bake->dof, bake->value, bake->reachable, bake->q_star};
   REQUIRE(planner::validate(g).ok());
@@ -210,7 +205,7 @@ TEST_CASE("4-DoF: PTP follows the line and TSEF A* (26-connected) reaches the ta
 
   planner::AstarSearch search;
   const planner::Plan t = planner::plan_tsef(g, search, arm, p0, q0, target);
-  REQUIRE(finite(t));
+  REQUIRE(test::all_finite(t));
   REQUIRE((t.status == PlanStatus::Reached || t.status == PlanStatus::BranchJump));
   CHECK((t.hand.back() - planner::to_task_vector(target)).norm() < 1e-9);
   for (std::size_t k = 1; k < t.size(); ++k) {

@@ -114,6 +114,17 @@ TEST_CASE("bimanual bad input is a clear error") {
     CHECK(bp.status == planner::PlanStatus::InvalidInput);
     CHECK(bp.message.find("coupling") != std::string::npos);
   }
+  SECTION("a start outside the joint limits is rejected, not clamped") {
+    fields::JointVector out = q0_r;
+    out[3] = s.rarm.info().upper[3] + 0.1;
+    const auto bp = planner::plan_bimanual(s.lgrid, s.left, s.rgrid, s.right,
+                                           fields::JointVector(q0_l), out, p_l, p_r, {});
+    CHECK(bp.status == planner::PlanStatus::InvalidInput);
+    CHECK(bp.left.q.empty());
+    INFO(bp.message);
+    CHECK(bp.message.find("right start posture: joint 4") != std::string::npos);
+    CHECK(bp.message.find("is outside its limits") != std::string::npos);
+  }
   SECTION("NaN posture") {
     fields::JointVector bad = q0_l;
     bad[2] = std::nan("");

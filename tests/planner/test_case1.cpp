@@ -82,6 +82,16 @@ TEST_CASE("case 1 bad input gets a status and no NaN path") {
     CHECK(p.q.empty());
     CHECK(p.message.find("q0") != std::string::npos);
   }
+  SECTION("a start outside the joint limits is rejected, not clamped") {
+    fields::JointVector out = q0;
+    out[1] = 3.5;  // q2 in [-pi, pi]
+    const auto p = planner::plan_case1(grid, arm, {}, out, o);
+    CHECK(p.status == planner::PlanStatus::InvalidInput);
+    CHECK(p.q.empty());
+    INFO(p.message);
+    CHECK(p.message.find("joint 2 (q2) = 3.5 rad is outside its limits [-3.14159, 3.14159]") !=
+          std::string::npos);
+  }
   SECTION("zero step") {
     o.step = 0.0;
     const auto p = planner::plan_case1(grid, arm, {}, q0, o);

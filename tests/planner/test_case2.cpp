@@ -45,12 +45,6 @@ Eigen::Vector2d brute_force_planar(const fields::PlanarArm2& arm, const fields::
   return arg;
 }
 
-fields::TaskVector task(double x, double y) {
-  fields::TaskVector t(2);
-  t << x, y;
-  return t;
-}
-
 }  // namespace
 
 TEST_CASE("case 2 planar arm ends at FK(q) = p in the brute-force ergonomic posture") {
@@ -66,7 +60,7 @@ TEST_CASE("case 2 planar arm ends at FK(q) = p in the brute-force ergonomic post
   }};
   for (const auto& [q0v, pv] : cases) {
     const fields::JointVector q0 = q0v;
-    const planner::Plan plan = planner::plan_case2(grid, ik, q0, task(pv[0], pv[1]), o);
+    const planner::Plan plan = planner::plan_case2(grid, ik, q0, test::task2(pv[0], pv[1]), o);
     REQUIRE(plan.status == planner::PlanStatus::Reached);
     REQUIRE(test::all_finite(plan));
     const Eigen::Vector2d q_end = plan.q.back();
@@ -131,7 +125,7 @@ TEST_CASE("case 2 upper limb ends at FK(q) = p and no feasible posture beats it"
 TEST_CASE("case 2 from a baked q* layer matches the direct solve") {
   const fields::TsefDefinition def = fields::paper_planar2_tsef();
   const fields::TsefSolver ik(def);
-  auto spec = baker::default_tsef_grid(def, 0.05);
+  auto spec = baker::tsef_grid(def, 0.05);
   REQUIRE(spec.ok());
   baker::TsefBakeOptions bo;
   bo.quiet = true;
@@ -144,7 +138,7 @@ TEST_CASE("case 2 from a baked q* layer matches the direct solve") {
   REQUIRE(baked.ok());
   for (const auto& pv :
        {Eigen::Vector2d(0.9, 1.1), Eigen::Vector2d(-0.63, -1.21), Eigen::Vector2d(1.2, 0.3)}) {
-    const fields::TaskVector p = task(pv[0], pv[1]);
+    const fields::TaskVector p = test::task2(pv[0], pv[1]);
     auto direct = planner::target_posture(ik, p);
     auto from_bake = planner::target_posture(ik, p, &*baked);
     REQUIRE(direct.ok());
@@ -171,36 +165,52 @@ TEST_CASE("case 2 bad input gets a status and no NaN path") {
   SECTION("NaN posture") {
     fields::JointVector bad = q0;
     bad[0] = std::nan("");
-    const auto p = planner::plan_case2(grid, ik, bad, task(1.0, 0.5), o);
+    const auto p = planner::plan_case2(grid, ik, bad, test::task2(1.0, 0.5), o);
     CHECK(p.status == planner::PlanStatus::InvalidInput);
     CHECK(test::all_finite(p));
   }
+  SECTION("a start outside the joint limits is rejected, not clamped") {
+    fields::JointVector out = q0;
+    out[0] = -3.2;  // q1 in [-pi, pi]
+    const auto p = planner::plan_case2(grid, ik, out, test::task2(1.0, 0.5), o);
+    CHECK(p.status == planner::PlanStatus::InvalidInput);
+    CHECK(p.q.empty());
+    INFO(p.message);
+    CHECK(p.message.find("joint 1 (q1) = -3.2 rad is outside its limits [-3.14159, 3.14159]") !=
+          std::string::npos);
+  }
   SECTION("NaN target") {
-    const auto p = planner::plan_case2(grid, ik, q0, task(std::nan(""), 0.5), o);
+    const auto p = planner::plan_case2(grid, ik, q0, test::task2(std::nan(""), 0.5), o);
     CHECK(p.status == planner::PlanStatus::InvalidInput);
     CHECK(p.q.empty());
   }
   SECTION("target outside reach") {
-    const auto p = planner::plan_case2(grid, ik, q0, task(2.5, 0.0), o);
+    const auto p = planner::plan_case2(grid, ik, q0, test::task2(2.5, 0.0), o);
     CHECK(p.status == planner::PlanStatus::Unreachable);
     CHECK(p.message.find("reach") != std::string::npos);
     CHECK(p.q.empty());
   }
   SECTION("zero step") {
     o.potential.step = 0.0;
-    const auto p = planner::plan_case2(grid, ik, q0, task(1.0, 0.5), o);
+    const auto p = planner::plan_case2(grid, ik, q0, test::task2(1.0, 0.5), o);
     CHECK(p.status == planner::PlanStatus::InvalidInput);
     CHECK(p.message.find("step") != std::string::npos);
   }
+  SECTION("NaN max_step") {
+    o.max_step = std::nan("");
+    const auto p = planner::plan_case2(grid, ik, q0, test::task2(1.0, 0.5), o);
+    CHECK(p.status == planner::PlanStatus::InvalidInput);
+    CHECK(p.message.find("max_step") != std::string::npos);
+  }
   SECTION("solver of another model") {
     const fields::TsefSolver limb(fields::paper_upper_limb4_tsef());
-    const auto p = planner::plan_case2(grid, limb, q0, task(1.0, 0.5), o);
+    const auto p = planner::plan_case2(grid, limb, q0, test::task2(1.0, 0.5), o);
     CHECK(p.status == planner::PlanStatus::InvalidInput);
     CHECK(p.message.find("joints") != std::string::npos);
   }
   SECTION("same seed, same path") {
-    const auto a = planner::plan_case2(grid, ik, q0, task(1.0, 0.5), o);
-    const auto b = planner::plan_case2(grid, ik, q0, task(1.0, 0.5), o);
+    const auto a = planner::plan_case2(grid, ik, q0, test::task2(1.0, 0.5), o);
+    const auto b = planner::plan_case2(grid, ik, q0, test::task2(1.0, 0.5), o);
     REQUIRE(a.size() == b.size());
     CHECK(a.q.back() == b.q.back());
   }

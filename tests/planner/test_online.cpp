@@ -25,6 +25,7 @@ TEST_CASE("online steps followed exactly reproduce the Case 2 walk") {
   const auto grid = paper_grid(arm);
   const Eigen::Vector2d q0(-2.0, 2.5), q_d(0.4, 1.3);
   planner::Case2Options o;
+  o.max_step = o.potential.step;  // the online planner's fixed step (one per tick)
   const planner::Plan plan =
       planner::plan_to_posture(grid, arm, {}, fields::JointVector(q0), fields::JointVector(q_d), o);
   REQUIRE(plan.status == planner::PlanStatus::Reached);
@@ -100,4 +101,28 @@ TEST_CASE("online planner bad input") {
   CHECK(nan.status == planner::OnlineStatus::InvalidInput);
   CHECK(nan.q_ref == good.q_ref);
   CHECK(nan.q_ref.allFinite());
+}
+
+TEST_CASE("online planner clamps a measured posture outside the limits, and says so") {
+  // A human may exceed the model's joint limits slightly: the step still gives a reference,
+  // from the clamped posture, and flags the clamp.
+  const fields::PlanarArm2 arm;
+  const auto grid = paper_grid(arm);
+  auto op = Online2::create(grid, arm, {});
+  REQUIRE(op.ok());
+  REQUIRE(op->set_target(Eigen::Vector2d(0.5, 0.5)));
+  const double hi = arm.info().upper[1];
+  const auto out = op->step(Eigen::Vector2d(0.0, hi + 0.05));
+  const auto edge = op->step(Eigen::Vector2d(0.0, hi));
+  CHECK(out.clamped);
+  CHECK_FALSE(edge.clamped);
+  CHECK(out.status == planner::OnlineStatus::Tracking);
+  // Exactly the step from the limit itself (the generator advanced once in between, so
+  // compare with a fresh planner).
+  auto fresh = Online2::create(grid, arm, {});
+  REQUIRE(fresh->set_target(Eigen::Vector2d(0.5, 0.5)));
+  const auto from_edge = fresh->step(Eigen::Vector2d(0.0, hi));
+  CHECK(out.q_ref == from_edge.q_ref);
+  CHECK(out.f_e == from_edge.f_e);
+  CHECK(out.distance == from_edge.distance);
 }

@@ -56,11 +56,6 @@ struct TsefBake {
 /// and finite, more than 65535 voxels per axis.
 Result<GridSpec> tsef_grid(const fields::TsefDefinition& def, double spacing);
 
-/// The former name of tsef_grid (same grid).
-inline Result<GridSpec> default_tsef_grid(const fields::TsefDefinition& def, double spacing) {
-  return tsef_grid(def, spacing);
-}
-
 /// Bytes of the outputs of a bake of `grid` for a model with `dof` joints and `task_dim`.
 std::uint64_t estimate_tsef_bytes(const GridSpec& grid, int dof, int task_dim) noexcept;
 

@@ -59,6 +59,11 @@ class OnlinePlanner {
     OnlineStatus status = OnlineStatus::InvalidInput;
     double f_e = 0.0;       ///< baked f_e at the measured posture (weighted rad)
     double distance = 0.0;  ///< |q_measured - q_d| (rad); 0 without a target
+    /// The measured posture was outside Omega_0 and was clamped into it before the step
+    /// (f_e and distance are those of the clamped posture). Unlike the offline planners,
+    /// which reject such a start, the online planner accepts it: a human may exceed the
+    /// model's joint limits slightly, and the robot must still get a reference.
+    bool clamped = false;
   };
 
   /// Validates the options (one-line errors) and keeps a reference to `field` and `arm`,
@@ -99,6 +104,8 @@ class OnlinePlanner {
   const Joints& target() const noexcept { return q_d_; }
 
   /// One tick: the next reference posture from the measured one (rad). noexcept, no heap.
+  /// A measured posture outside Omega_0 is clamped into it (on purpose) and flagged in
+  /// Step::clamped.
   Step step(const Joints& q_measured) noexcept {
     Step s;
     if (!q_measured.allFinite()) {
@@ -106,6 +113,7 @@ class OnlinePlanner {
       return s;
     }
     const Joints q = q_measured.cwiseMax(lo_).cwiseMin(hi_);
+    s.clamped = (q.array() != q_measured.array()).any();
     const runtime::Sample<D> f = field_->sample(q);
     s.f_e = f.value;
     if (has_target_) {

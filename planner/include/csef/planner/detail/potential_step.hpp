@@ -28,7 +28,7 @@ Eigen::Matrix<double, D, 1> random_unit(Rng& rng) noexcept {
       v[i] = static_cast<double>(rng() >> 11) * (2.0 / 9007199254740992.0) - 1.0;
     }
     const double n = v.norm();
-    if (n > 1e-12) return v / n;
+    if (n > 1e-12) return v * (1.0 / n);  // one division, not D
   }
 }
 
