@@ -165,6 +165,35 @@ TEST_CASE("experiment table1: tables, figures, and the Wilson interval") {
   CHECK(line_count(no_out.err) == 1);
 }
 
+TEST_CASE("experiment table1 on the 4-DoF arm: 3-D hand paths and f_e profiles") {
+  // The shipped 4-DoF experiment's cases on coarse bakes (9^4 joint nodes, 10 cm voxels), so
+  // that the test checks the files and figures, not the fields' resolution.
+  const auto dir = scratch_dir("experiment_4dof");
+  auto coarse = [&](const std::string& name, const std::string& key, const std::string& value) {
+    std::ifstream in(source_path("configs/" + name));
+    std::string text, line;
+    while (std::getline(in, line))
+      text += (line.rfind(key, 0) == 0 ? key + " = " + value : line) + "\n";
+    return write_text(dir / name, text);
+  };
+  const std::string csef = coarse("upper_limb_4dof.ini", "points", "9, 9, 9, 9");
+  const std::string tsef = coarse("table1_4dof_tsef.ini", "spacing", "0.1");
+  std::string config = read(source_path("configs/table1_4dof.ini"));
+  config = config.substr(config.find("[random]"));
+  config = "[fields]\ncsef = " + csef + "\ntsef = " + tsef + "\n" + config;
+  const std::string path = write_text(dir / "table1_4dof.ini", config);
+  const Run r =
+      csef_run({"experiment", "table1", "--config", path, "--random", "3", "--out", dir.string()});
+  INFO(r.out << r.err);
+  REQUIRE(r.code == 0);
+  CHECK(is_png(dir / "fig_4dof_hand_paths.png"));
+  CHECK(is_png(dir / "fig_4dof_f_e.png"));
+  const std::string paths = read(dir / "paths.csv");
+  CHECK(paths.rfind("case,planner,t,q1,q2,q3,q4,x,y,z,f_e,f_e_csef\n", 0) == 0);
+  CHECK(read(dir / "cases.csv").find(",target_x,target_y,target_z\n") != std::string::npos);
+  CHECK(r.out.find("fig_4dof_hand_paths.png, fig_4dof_f_e.png") != std::string::npos);
+}
+
 TEST_CASE("slice: the PNG is drawn from the CSV by the figure script") {
   const auto dir = scratch_dir("slice_cli");
   const std::string field = (dir / "f.h5").string();

@@ -134,9 +134,15 @@ int run_experiment(const Args& args, std::ostream& out, std::ostream& err) {
 
   // The named cases.
   std::ostringstream cases_csv, paths_csv;
+  static const char* const kAxes[] = {"x", "y", "z"};
   cases_csv << "case,label,planner,status,branch_jumps,waypoints,avg_f_e,max_f_e,"
-               "cartesian_length_m,joint_length_rad,final_error_m,time_s,success\n";
-  paths_csv << "case,planner," << path_csv_header(dof, task) << "\n";
+               "cartesian_length_m,joint_length_rad,final_error_m,time_s,success";
+  for (int i = 0; i < task; ++i) cases_csv << ",target_" << kAxes[i];
+  cases_csv << "\n";
+  // f_e_csef: the analytic CSEF at each waypoint (the metrics' field), so that every planner's
+  // profile is on one scale (f_e is the planner's own field: F_e of the voxels for TSEF A*).
+  paths_csv.precision(10);
+  paths_csv << "case,planner," << path_csv_header(dof, task) << ",f_e_csef\n";
   std::vector<std::vector<PlannedCase>> named;
   for (const PlanCase& pc : c.cases) {
     named.emplace_back();
@@ -147,8 +153,13 @@ int run_experiment(const Args& args, std::ostream& out, std::ostream& err) {
                 << planner::to_string(r.plan.status) << "," << r.plan.branch_jumps.size() << ","
                 << r.plan.size() << "," << m.avg_f_e << "," << m.max_f_e << ","
                 << m.cartesian_length << "," << m.joint_length << "," << m.final_error_m << ","
-                << r.time_s << "," << (m.success ? 1 : 0) << "\n";
-      paths_csv << path_csv_rows(r.plan, pc.name + "," + to_string(k) + ",");
+                << r.time_s << "," << (m.success ? 1 : 0);
+      for (int i = 0; i < task; ++i) cases_csv << "," << pc.target[i];
+      cases_csv << "\n";
+      std::istringstream rows(path_csv_rows(r.plan, pc.name + "," + to_string(k) + ","));
+      std::string row;
+      for (std::size_t w = 0; std::getline(rows, row); ++w)
+        paths_csv << row << "," << s.analytic_f_e(r.plan.q[w]) << "\n";
       named.back().push_back(std::move(r));
     }
   }
@@ -272,20 +283,29 @@ int run_experiment(const Args& args, std::ostream& out, std::ostream& err) {
                                                                   {"random.csv", random_csv.str()}};
   for (const auto& [name, text] : files)
     if (Result<void> w = write_text_file((dir / name).string(), text); !w) return fail(w.error());
-  const bool figures = !p.vm.count("no-figures") && dof == 2 && task == 2;
-  if (figures) {
+  // Figures: the 2-DoF arm's over its fields' slices (Fig. 5), else 3-D hand paths and f_e
+  // profiles (the 4-DoF upper limb, whose fields have no 2-D picture).
+  const bool figures = !p.vm.count("no-figures");
+  const bool planar = dof == 2 && task == 2;
+  if (figures && planar) {
     for (const auto& [name, file] :
          {std::pair{"tsef_field.csv", &s.tsef_file()}, std::pair{"csef_field.csv", &s.csef_file()}})
       if (Result<void> w = write_text_file((dir / name).string(), field_csv(*file)); !w)
         return fail(w.error());
     if (Result<void> f = run_figure_script("plot_table1.py", {dir.string()}); !f)
       return fail(f.error());
+  } else if (figures && task == 3) {
+    if (Result<void> f = run_figure_script("plot_table1_4dof.py", {dir.string()}); !f)
+      return fail(f.error());
   }
+  const char* figure_files = !figures    ? ""
+                             : planar    ? ", fig5_workspace.png, fig5_joint_space.png"
+                             : task == 3 ? ", fig_4dof_hand_paths.png, fig_4dof_f_e.png"
+                                         : "";
   out << md.str() << "\n"
       << c.random_cases << " random cases x 3 planners in " << num(random_seconds, 2) << " s\n"
       << "wrote " << (dir / "table1.md").string()
-      << ", table1.csv, cases.csv, paths.csv, random.csv"
-      << (figures ? ", fig5_workspace.png, fig5_joint_space.png" : "") << " in " << dir.string()
+      << ", table1.csv, cases.csv, paths.csv, random.csv" << figure_files << " in " << dir.string()
       << "\n";
   return kExitOk;
 }

@@ -128,6 +128,10 @@ int PlanSession::task_dim() const noexcept { return s_->definition.task_dim(); }
 const formats::FieldFile& PlanSession::csef_file() const noexcept { return s_->csef_file; }
 const formats::FieldFile& PlanSession::tsef_file() const noexcept { return s_->tsef_file; }
 
+double PlanSession::analytic_f_e(const fields::JointVector& q) const {
+  return fields::evaluate(s_->config.csef.csef, q).value;
+}
+
 fields::TaskVector PlanSession::hand(const fields::JointVector& q) const noexcept {
   return std::visit(
       [&](const auto& t) -> fields::TaskVector {

@@ -47,6 +47,8 @@ class PlanSession {
   int task_dim() const noexcept;
   /// p0 + FK(q) (m, task frame).
   fields::TaskVector hand(const fields::JointVector& q) const noexcept;
+  /// The analytic CSEF f_e(q) (weighted rad), the metrics' reference field.
+  double analytic_f_e(const fields::JointVector& q) const;
   /// A start posture uniform in Omega_0 and a target p0 + FK(q') with q' uniform in Omega_0
   /// (so reachable), from `rng`.
   void random_case(std::mt19937_64& rng, fields::JointVector& start,
