@@ -1,2 +1,7 @@
 csef_add_test(cli_tests SOURCES test_parse.cpp test_config.cpp test_commands.cpp test_assessor.cpp test_tsef_cli.cpp LIBS csef_cli)
 csef_add_test(plan_cli_tests SOURCES test_plan_cli.cpp LIBS csef_cli)
+# CSEF_SANITIZED: 1 in a sanitizer build (CSEF_SANITIZE set), where the slowest end-to-end
+# bakes run on lighter grids (cli_harness.hpp, light_config; docs/benchmarks.md, "CI time").
+foreach(t cli_tests plan_cli_tests)
+  target_compile_definitions(${t} PRIVATE CSEF_SANITIZED=$<BOOL:${CSEF_SANITIZE}>)
+endforeach()

@@ -47,6 +47,30 @@ inline std::string source_path(const std::string& relative) {
   return (std::filesystem::path(CSEF_SOURCE_DIR) / relative).string();
 }
 
+/// True in a sanitizer build (CSEF_SANITIZED, set by tests/apps/CMakeLists.txt from CSEF_SANITIZE),
+/// where the end-to-end bakes of the shipped configs run on a lighter grid (light_config).
+inline constexpr bool kSanitized = CSEF_SANITIZED != 0;
+
+/// The shipped config `relative` (e.g. "configs/s1_guidance.ini"); in a sanitizer build a copy
+/// of it in `dir` whose line starting with `key =` reads `key = light` instead. The sanitizer
+/// pass checks the same code paths (memory and undefined behaviour do not depend on the grid's
+/// size) in a fraction of the time; the Release pass bakes the shipped grid itself.
+inline std::string light_config(const std::string& relative, const std::filesystem::path& dir,
+                                const std::string& key, const std::string& light) {
+  const std::string shipped = source_path(relative);
+  if (!kSanitized) return shipped;
+  std::ifstream in(shipped);
+  std::ostringstream text;
+  std::string line;
+  while (std::getline(in, line)) {
+    const bool hit = line.rfind(key, 0) == 0 && line.find('=') != std::string::npos &&
+                     line.substr(key.size(), line.find('=') - key.size()).find_first_not_of(' ') ==
+                         std::string::npos;
+    text << (hit ? key + " = " + light : line) << "\n";
+  }
+  return write_text(dir / std::filesystem::path(relative).filename(), text.str());
+}
+
 /// Number of lines in s.
 inline int line_count(const std::string& s) {
   int n = 0;

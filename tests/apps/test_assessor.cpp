@@ -9,6 +9,7 @@
 
 using namespace csef;
 using csef::test::csef_run;
+using csef::test::light_config;
 using csef::test::line_count;
 using csef::test::scratch_dir;
 using csef::test::source_path;
@@ -21,7 +22,10 @@ void bake_and_verify_subject(const std::string& subject) {
   for (const std::string task : {"guidance", "drilling", "carrying"}) {
     const std::string name = subject + "_" + task;
     const std::string out = (dir / (name + ".h5")).string();
-    auto bake = csef_run({"bake", source_path("configs/" + name + ".ini"), "--out", out, "-q"});
+    // Under sanitizers 13^4 nodes instead of 25^4 (docs/benchmarks.md, "CI time").
+    const std::string config =
+        light_config("configs/" + name + ".ini", dir, "points", "13, 13, 13, 13");
+    auto bake = csef_run({"bake", config, "--out", out, "-q"});
     INFO(name << ": " << bake.err);
     REQUIRE(bake.code == 0);
     std::vector<std::string> files;

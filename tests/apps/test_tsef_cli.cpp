@@ -13,6 +13,7 @@
 
 using namespace csef;
 using csef::test::csef_run;
+using csef::test::light_config;
 using csef::test::line_count;
 using csef::test::scratch_dir;
 using csef::test::source_path;
@@ -134,7 +135,10 @@ TEST_CASE("tsef configs: bad keys name the file, key and value") {
 TEST_CASE("tsef 4-DoF: the shipped 1 cm config bakes and verifies") {
   const auto dir = scratch_dir("tsef-4dof-default");
   const std::string out = (dir / "t.h5").string();
-  auto bake = csef_run({"bake", source_path("configs/upper_limb_4dof_tsef.ini"), "--out", out, "-q"});
+  // Under sanitizers 2 cm voxels, 8x fewer (docs/benchmarks.md, "CI time").
+  const std::string config =
+      light_config("configs/upper_limb_4dof_tsef.ini", dir, "spacing", "0.02");
+  auto bake = csef_run({"bake", config, "--out", out, "-q"});
   INFO(bake.err);
   REQUIRE(bake.code == 0);
   CHECK(std::filesystem::exists(dir / "t.ot"));
