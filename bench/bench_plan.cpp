@@ -3,7 +3,7 @@
 //     four cases of Fig. 5 (configs/table1_2dof.ini) and on N seeded random start/target
 //     pairs, with the target posture from the exact solver and from a baked q* layer
 //     (2 cm voxels), and the TSEF A* baseline on the same 2 cm TSEF; the random pairs also
-//     with the fixed step (max_step = step), for the adaptive step's ratio;
+//     with the former 0.01 rad step, side by side (what the 0.02 rad default saves);
 //   * 4-DoF Case 2 (33^4 bake) on N random reachable targets;
 //   * the online step (2-DoF and 4-DoF), and one runtime lookup for scale.
 // Median of repeats per case; prints, never fails. Usage: bench_plan [random_cases] [repeats]
@@ -121,10 +121,9 @@ int main(int argc, char** argv) {
   std::mt19937_64 rng(1);
   std::uniform_real_distribution<double> u(-kPi, kPi);
   std::vector<double> t2, t2b, t2_tsef, t2_fixed, n2, n2_fixed;
-  // The same plans with the fixed step everywhere (max_step = step), side by side: what the
-  // adaptive step (docs/planner.md, Case 2) saves.
+  // The same plans with the former 0.01 rad step, side by side (docs/planner.md, "Speed").
   planner::Case2Options fixed;
-  fixed.max_step = fixed.potential.step;
+  fixed.potential.step = 0.01;
   int ok2 = 0, ok2_fixed = 0;
   for (int i = 0; i < n_random; ++i) {
     const Eigen::Vector2d q0v(u(rng), u(rng)), qt(u(rng), u(rng));
@@ -151,8 +150,8 @@ int main(int argc, char** argv) {
       n_random, median(t2) * 1e6, percentile(t2, 0.9) * 1e6, median(t2b) * 1e6,
       median(t2_tsef) * 1e6, ok2, n_random);
   std::printf(
-      "  random (%d), fixed step 0.01 rad: case2 median %.1f us (p90 %.1f), reached %d/%d; "
-      "median waypoints %.0f adaptive vs %.0f fixed; adaptive/fixed time %.2f\n",
+      "  random (%d), step 0.01 rad: case2 median %.1f us (p90 %.1f), reached %d/%d; "
+      "median waypoints %.0f (step 0.02) vs %.0f (0.01); time ratio 0.02/0.01 %.2f\n",
       n_random, median(t2_fixed) * 1e6, percentile(t2_fixed, 0.9) * 1e6, ok2_fixed, n_random,
       median(n2), median(n2_fixed), median(t2) / median(t2_fixed));
 

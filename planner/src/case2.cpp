@@ -227,9 +227,6 @@ Plan walk(const runtime::Grid<Arm<Model>::kDof>& field, const Model& arm,
     return b.finish(PlanStatus::InvalidInput, 0,
                     "case 2: tol_m and tol_rad must be finite and >= 0, max_iterations >= 1");
   }
-  if (!(o.max_step >= 0.0) || !std::isfinite(o.max_step)) {
-    return b.finish(PlanStatus::InvalidInput, 0, "case 2: max_step must be finite and >= 0 (rad)");
-  }
   if (!detail::valid_timing(o.timing)) {
     return b.finish(PlanStatus::InvalidInput, 0,
                     "case 2: timing needs max_joint_speed > 0 (rad/s) and min_duration >= 0 (s)");
@@ -247,17 +244,10 @@ Plan walk(const runtime::Grid<Arm<Model>::kDof>& field, const Model& arm,
   }
   b.plan().q_target = to_joint_vector(q_d);
   // Each step closes at least ~0.3 a of the distance (docs/planner.md); 2 |q0 - q_d| / a
-  // waypoints cover a typical path without a reallocation (with the fixed step a; the
-  // adaptive step needs fewer).
+  // waypoints cover a typical path without a reallocation.
   b.reserve(static_cast<std::size_t>(
       std::min<double>(o.max_iterations, 2.0 * (q - q_d).norm() / o.potential.step) + 2.0));
   detail::Rng rng(o.potential.seed);
-  // The adaptive step (case2.hpp, Case2Options::max_step): the walk's waypoint count is what
-  // a plan costs, and far from q_d a longer step changes the path's shape little.
-  PotentialOptions po = o.potential;
-  const double a_min = o.potential.step;
-  const double a_max = std::max(o.max_step, a_min);
-  const double a_per_rad = a_min / o.potential.goal_radius;
   runtime::Sample<D> s = field.sample(q);
   b.add(q, s.value);
   double dist = (q - q_d).norm();  // |q - q_d| of the current waypoint (rad)
@@ -272,8 +262,7 @@ Plan walk(const runtime::Grid<Arm<Model>::kDof>& field, const Model& arm,
                       "case 2: " + std::to_string(it) + " steps, still " + std::to_string(dist) +
                           " rad from the target posture");
     }
-    po.step = std::clamp(a_per_rad * dist, a_min, a_max);
-    q = detail::potential_step<D>(q, q_d, s.gradient, lo, hi, po, rng);
+    q = detail::potential_step<D>(q, q_d, s.gradient, lo, hi, o.potential, rng);
     s = field.sample(q);
     b.add(q, s.value);
     dist = (q - q_d).norm();

@@ -196,12 +196,6 @@ TEST_CASE("case 2 bad input gets a status and no NaN path") {
     CHECK(p.status == planner::PlanStatus::InvalidInput);
     CHECK(p.message.find("step") != std::string::npos);
   }
-  SECTION("NaN max_step") {
-    o.max_step = std::nan("");
-    const auto p = planner::plan_case2(grid, ik, q0, test::task2(1.0, 0.5), o);
-    CHECK(p.status == planner::PlanStatus::InvalidInput);
-    CHECK(p.message.find("max_step") != std::string::npos);
-  }
   SECTION("solver of another model") {
     const fields::TsefSolver limb(fields::paper_upper_limb4_tsef());
     const auto p = planner::plan_case2(grid, limb, q0, test::task2(1.0, 0.5), o);

@@ -25,7 +25,6 @@ TEST_CASE("online steps followed exactly reproduce the Case 2 walk") {
   const auto grid = paper_grid(arm);
   const Eigen::Vector2d q0(-2.0, 2.5), q_d(0.4, 1.3);
   planner::Case2Options o;
-  o.max_step = o.potential.step;  // the online planner's fixed step (one per tick)
   const planner::Plan plan =
       planner::plan_to_posture(grid, arm, {}, fields::JointVector(q0), fields::JointVector(q_d), o);
   REQUIRE(plan.status == planner::PlanStatus::Reached);

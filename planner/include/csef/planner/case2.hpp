@@ -36,14 +36,16 @@ struct PotentialOptions {
   std::uint64_t seed = 1;    ///< perturbation seed (same seed, same path)
 };
 
+/// The Case 2 planner's potential field: PotentialOptions with a 0.02 rad step (the online
+/// planner keeps 0.01 rad per control tick). docs/planner.md, "Case 2", says why.
+inline PotentialOptions case2_potential() noexcept {
+  PotentialOptions p;
+  p.step = 0.02;
+  return p;
+}
+
 struct Case2Options {
-  PotentialOptions potential;
-  /// rad, >= 0: the longest step, taken far from q_d. The step grows with the distance to
-  /// the target posture, a_k = clamp(step |q - q_d| / goal_radius, step, max(step, max_step)):
-  /// the fixed `step` within goal_radius (the approach, where the ergonomic term fades out),
-  /// up to max_step from 4 goal radii on. max_step <= step gives the fixed step everywhere
-  /// (as the online planner's, one step per tick).
-  double max_step = 0.04;
+  PotentialOptions potential = case2_potential();
   double tol_m = 1e-4;         ///< |p0 + FK(q) - p| goal tolerance (m)
   double tol_rad = 1e-3;       ///< |q - q_d| goal tolerance (rad)
   int max_iterations = 20000;  ///< step cap, >= 1
