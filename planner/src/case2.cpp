@@ -1,5 +1,6 @@
 #include "csef/planner/case2.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <variant>
@@ -237,8 +238,11 @@ Plan walk(const runtime::Grid<Arm<Model>::kDof>& field, const Model& arm,
   // The goal point: the caller's target (Case 2), else FK of the target posture.
   const typename A::Task p =
       p_target ? typename A::Task(*p_target) : typename A::Task(p0 + A::fk(arm, q_d));
+  J q = q0_in;
+  if (const std::string e = detail::check_limits(arm, q, "start posture q0"); !e.empty()) {
+    return b.finish(PlanStatus::InvalidInput, 0, "case 2: " + e);
+  }
   b.plan().q_target = to_joint_vector(q_d);
-  J q = J(q0_in).cwiseMax(lo).cwiseMin(hi);
   // Each step closes at least ~0.3 a of the distance (docs/planner.md); 2 |q0 - q_d| / a
   // waypoints cover a typical path without a reallocation.
   b.reserve(static_cast<std::size_t>(
@@ -246,10 +250,10 @@ Plan walk(const runtime::Grid<Arm<Model>::kDof>& field, const Model& arm,
   detail::Rng rng(o.potential.seed);
   runtime::Sample<D> s = field.sample(q);
   b.add(q, s.value);
-  double best = (q - q_d).norm();
+  double dist = (q - q_d).norm();  // |q - q_d| of the current waypoint (rad)
+  double best = dist;
   int stalled = 0;
   for (int it = 0;; ++it) {
-    const double dist = (q - q_d).norm();
     if (dist <= o.tol_rad && (p0 + A::fk(arm, q) - p).norm() <= o.tol_m) {
       return b.finish(PlanStatus::Reached, it);
     }
@@ -261,9 +265,9 @@ Plan walk(const runtime::Grid<Arm<Model>::kDof>& field, const Model& arm,
     q = detail::potential_step<D>(q, q_d, s.gradient, lo, hi, o.potential, rng);
     s = field.sample(q);
     b.add(q, s.value);
-    const double d_new = (q - q_d).norm();
-    if (d_new < best - kProgress) {
-      best = d_new;
+    dist = (q - q_d).norm();
+    if (dist < best - kProgress) {
+      best = dist;
       stalled = 0;
     } else if (++stalled >= kStallSteps) {
       return b.finish(PlanStatus::Stuck, it + 1,
