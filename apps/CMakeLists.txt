@@ -1,8 +1,6 @@
 # apps/: the `csef` executable, a thin face over csef_cli (the subcommands as a library, so
 # tests reach everything the tool does).
 add_library(csef_cli STATIC
-  cli/src/parse.cpp
-  cli/src/bake_config.cpp
   cli/src/command_line.cpp
   cli/src/cmd_bake.cpp
   cli/src/cmd_inspect.cpp
@@ -18,7 +16,7 @@ add_library(csef_cli STATIC
   cli/src/cmd_plan.cpp
   cli/src/cmd_experiment.cpp)
 target_include_directories(csef_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli/include)
-target_link_libraries(csef_cli PUBLIC csef_verify csef_metadata csef_baker csef_formats csef_fields
+target_link_libraries(csef_cli PUBLIC csef_config csef_verify csef_metadata csef_baker csef_formats csef_fields
                                csef_runtime
                                PRIVATE Boost::program_options)
 csef_target_warnings(csef_cli)

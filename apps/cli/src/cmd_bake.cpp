@@ -1,4 +1,5 @@
-// csef bake CONFIG.ini: config -> grid -> sampled field -> atomic HDF5 write.
+// csef bake CONFIG.ini: config -> grid -> sampled field -> atomic HDF5 write
+// (metadata::write_job), and the one line per file written.
 #include <algorithm>
 #include <iomanip>
 #include <ostream>
@@ -7,21 +8,11 @@
 #include "csef/baker/bake_csef.hpp"
 #include "csef/cli/bake_config.hpp"
 #include "csef/cli/parse.hpp"
-#include "csef/formats/hdf5_io.hpp"
-#include "csef/formats/octomap_io.hpp"
-#include "csef/metadata/job_files.hpp"
+#include "csef/metadata/write_job.hpp"
 
 namespace csef::cli {
 namespace po = boost::program_options;
 namespace {
-
-// "out/x.h5" -> "out/x" + suffix.
-std::string with_suffix(const std::string& path, const std::string& suffix) {
-  const std::size_t slash = path.find_last_of('/');
-  const std::size_t dot = path.find_last_of('.');
-  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return path + suffix;
-  return path.substr(0, dot) + suffix;
-}
 
 // " right" / " left" for a model with sides, "" otherwise.
 std::string side_label(const BakeConfig& config, fields::Side side) {
@@ -29,40 +20,32 @@ std::string side_label(const BakeConfig& config, fields::Side side) {
   return m && m->has_sides ? " " + std::string(fields::to_string(side)) : "";
 }
 
-int bake_tsef_files(const BakeConfig& config, const std::string& path,
-                    const baker::BakeOptions& options, std::ostream& out, std::ostream& err) {
-  baker::TsefBakeOptions t;
-  t.threads = options.threads;
-  t.quiet = options.quiet;
-  t.max_memory = options.max_memory;
-  Result<std::vector<metadata::TsefProduct>> products = metadata::tsef_job_files(config, path, t);
-  if (!products) return err << "csef bake: " << products.error() << "\n", kExitBadInput;
-  for (const metadata::TsefProduct& p : products.value()) {
-    if (Result<void> w = formats::write_field(p.path, p.file); !w)
-      return err << "csef bake: " << w.error() << "\n", kExitBadInput;
-    std::string trees;
-    if (config.octomap) {
-      const std::string ergo = with_suffix(p.path, ".ot"), color = with_suffix(p.path, ".color.ot");
-      if (Result<void> w = formats::write_ergo_octree(ergo, p.file); !w)
-        return err << "csef bake: " << w.error() << "\n", kExitBadInput;
-      if (Result<void> w = formats::write_color_octree(color, p.file); !w)
-        return err << "csef bake: " << w.error() << "\n", kExitBadInput;
-      trees = ", " + ergo + ", " + color;
-    }
-    const baker::TsefBakeStats& s = p.stats;
-    double h3 = 1.0;
-    for (const auto& a : p.file.axes) h3 *= a.axis.spacing();
-    out << "baked tsef " << config.model
-        << side_label(config, p.side)
-        << " (subject " << config.subject.name << ", task " << config.task << "): " << s.voxels
-        << " voxels in " << std::fixed << std::setprecision(2) << s.seconds << " s on " << s.threads
-        << " thread(s) (" << std::setprecision(0) << static_cast<double>(s.voxels) / std::max(s.seconds, 1e-9)
-        << " voxels/s), " << s.reachable_voxels << " reachable (" << std::setprecision(4)
-        << static_cast<double>(s.reachable_voxels) * h3 << (p.file.axes.size() == 3 ? " m^3" : " m^2")
-        << "), max |FK(q*) - p| " << std::scientific << std::setprecision(1) << s.max_fk_error
-        << " m -> " << p.path << trees << "\n" << std::defaultfloat;
-  }
-  return kExitOk;
+void print_tsef(const BakeConfig& config, const metadata::WrittenField& f, std::ostream& out) {
+  std::string trees;
+  for (const std::string& t : f.trees) trees += ", " + t;
+  const baker::TsefBakeStats& s = *f.tsef;
+  double h3 = 1.0;
+  for (const auto& a : f.axes) h3 *= a.axis.spacing();
+  out << "baked tsef " << config.model
+      << side_label(config, f.side)
+      << " (subject " << config.subject.name << ", task " << config.task << "): " << s.voxels
+      << " voxels in " << std::fixed << std::setprecision(2) << s.seconds << " s on " << s.threads
+      << " thread(s) (" << std::setprecision(0) << static_cast<double>(s.voxels) / std::max(s.seconds, 1e-9)
+      << " voxels/s), " << s.reachable_voxels << " reachable (" << std::setprecision(4)
+      << static_cast<double>(s.reachable_voxels) * h3 << (f.axes.size() == 3 ? " m^3" : " m^2")
+      << "), max |FK(q*) - p| " << std::scientific << std::setprecision(1) << s.max_fk_error
+      << " m -> " << f.path << trees << "\n" << std::defaultfloat;
+}
+
+void print_csef(const BakeConfig& config, const metadata::WrittenField& f, std::ostream& out) {
+  const baker::BakeStats& stats = *f.csef;
+  out << "baked " << f.kind << " " << config.model
+      << side_label(config, f.side)
+      << " (subject " << config.subject.name << ", task " << config.task << "): " << stats.nodes
+      << " nodes in " << std::fixed << std::setprecision(3) << stats.seconds << " s on "
+      << stats.threads << " thread(s), " << std::setprecision(1)
+      << 100.0 * static_cast<double>(stats.inside_nodes) / static_cast<double>(stats.nodes)
+      << "% inside Omega -> " << f.path << "\n" << std::defaultfloat;
 }
 
 }  // namespace
@@ -95,7 +78,6 @@ int run_bake(const Args& args, std::ostream& out, std::ostream& err) {
 
   Result<BakeConfig> config = load_bake_config(p.vm["config"].as<std::string>());
   if (!config) return err << "csef bake: " << config.error() << "\n", kExitBadInput;
-  options.store_gradient = config->store_gradient;
   const std::string path =
       p.vm.count("out") ? p.vm["out"].as<std::string>() : config->output;
   if (path.empty())
@@ -103,24 +85,11 @@ int run_bake(const Args& args, std::ostream& out, std::ostream& err) {
                << "\n",
            kExitBadInput;
 
-  if (config->kind == "tsef") return bake_tsef_files(config.value(), path, options, out, err);
-  Result<std::vector<metadata::BakeProduct>> products =
-      metadata::csef_job_files(config.value(), path, options);
-  if (!products) return err << "csef bake: " << products.error() << "\n", kExitBadInput;
-  // Every product is baked before the first is written, so a failed bake writes nothing;
-  // each write is atomic on its own.
-  for (metadata::BakeProduct& product : products.value()) {
-    if (Result<void> w = formats::write_field(product.path, product.file); !w)
-      return err << "csef bake: " << w.error() << "\n", kExitBadInput;
-    const baker::BakeStats& stats = product.stats;
-    out << "baked " << product.file.kind << " " << config->model
-        << side_label(config.value(), product.side)
-        << " (subject " << config->subject.name << ", task " << config->task << "): " << stats.nodes
-        << " nodes in " << std::fixed << std::setprecision(3) << stats.seconds << " s on "
-        << stats.threads << " thread(s), " << std::setprecision(1)
-        << 100.0 * static_cast<double>(stats.inside_nodes) / static_cast<double>(stats.nodes)
-        << "% inside Omega -> " << product.path << "\n" << std::defaultfloat;
-  }
+  Result<std::vector<metadata::WrittenField>> written =
+      metadata::write_job(config.value(), path, options);
+  if (!written) return err << "csef bake: " << written.error() << "\n", kExitBadInput;
+  for (const metadata::WrittenField& f : written.value())
+    f.tsef ? print_tsef(config.value(), f, out) : print_csef(config.value(), f, out);
   return kExitOk;
 }
 

@@ -1,25 +1,16 @@
-// BakeConfig: one bake job (a subject, a task, a field definition, a grid, an output)
-// read from an INI file in Boost.Program_options' config-file format. See configs/ and
-// docs/configs.md for every section and key.
+// BakeConfig: one bake job read from an INI file. The reading lives in csef::config
+// (csef/config/bake_config.hpp), shared with the Python module; the tool names it here.
 #pragma once
 
-#include <string>
-
 #include "csef/baker/bake_job.hpp"
+#include "csef/config/bake_config.hpp"
 #include "csef/fields/subject.hpp"
-#include "csef/runtime/result.hpp"
 
 namespace csef::cli {
 
-/// A config is parsed into the library's bake definition and nothing more (docs/configs.md
-/// for every section and key): [subject] is a fields::Subject, task.region = assessor or
-/// task.q_opt = assessor an AssessorRegion.
 using SubjectConfig = fields::Subject;
 using AssessorConfig = baker::AssessorRegion;
 using BakeConfig = baker::BakeJob;
-
-/// Reads and checks a config. Every error is one line naming the file, the key and the
-/// value: "configs/x.ini: task.epsilon = 'abc': 'abc' is not a number".
-Result<BakeConfig> load_bake_config(const std::string& path);
+using config::load_bake_config;
 
 }  // namespace csef::cli

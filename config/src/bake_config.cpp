@@ -1,4 +1,4 @@
-#include "csef/cli/bake_config.hpp"
+#include "csef/config/bake_config.hpp"
 
 #include <cmath>
 #include <fstream>
@@ -7,9 +7,9 @@
 
 #include <boost/program_options.hpp>
 
-#include "csef/cli/parse.hpp"
+#include "csef/config/parse.hpp"
 
-namespace csef::cli {
+namespace csef::config {
 namespace po = boost::program_options;
 
 namespace {
@@ -69,7 +69,7 @@ bool read(const Reader& r, const std::string& key, T& out, Parse parse, std::opt
 
 // The [assessor] section and task.assessor / task.tau. Keys of an assessor are errors when
 // the region is not an assessor's, so a config never carries settings that do nothing.
-std::optional<Error> read_assessor(const Reader& r, BakeConfig& c) {
+std::optional<Error> read_assessor(const Reader& r, baker::BakeJob& c) {
   static const char* const keys[] = {
       "task.assessor", "task.tau", "assessor.abduction_threshold_deg",
       "assessor.shoulder_half_width", "assessor.side_threshold", "assessor.shoulder_raised",
@@ -83,7 +83,7 @@ std::optional<Error> read_assessor(const Reader& r, BakeConfig& c) {
   if (!fields::find_model(c.model)->rula)
     return r.bad("field.model", "the RULA assessor scores the 4-DoF upper limb only (use " +
                                     fields::model_names(rula_model) + ")");
-  AssessorConfig a;
+  baker::AssessorRegion a;
   if (r.has("task.assessor") && std::string(trim(r.raw("task.assessor"))) != "rula")
     return r.bad("task.assessor", "unknown assessor (expected rula)");
   std::optional<Error> err;
@@ -131,7 +131,7 @@ std::optional<Error> read_assessor(const Reader& r, BakeConfig& c) {
 }
 
 // The task-space keys: voxel size, shoulder origin, OctoMap output.
-std::optional<Error> read_tsef(const Reader& r, BakeConfig& c) {
+std::optional<Error> read_tsef(const Reader& r, baker::BakeJob& c) {
   const fields::ModelEntry& model = *fields::find_model(c.model);
   const auto task_dim = static_cast<std::size_t>(model.task_dim);
   if (r.has("grid.points")) return r.bad("grid.points", "a tsef grid is set by grid.spacing (m)");
@@ -165,12 +165,12 @@ std::optional<Error> read_tsef(const Reader& r, BakeConfig& c) {
 
 }  // namespace
 
-Result<BakeConfig> load_bake_config(const std::string& path) {
+Result<baker::BakeJob> load_bake_config(const std::string& path) {
   std::ifstream in(path);
   if (!in) return make_error(path + ": cannot open config file");
   std::stringstream buffer;
   buffer << in.rdbuf();
-  BakeConfig c;
+  baker::BakeJob c;
   c.path = path;
   c.text = buffer.str();
 
@@ -252,7 +252,7 @@ Result<BakeConfig> load_bake_config(const std::string& path) {
     const std::optional<fields::RegionKind> k = fields::region_kind_from_string(kind);
     if (!k) return r.bad("task.region", "unknown region (expected point, ball, box or assessor)");
     c.csef.region.kind = *k;
-    if (*k == fields::RegionKind::LevelSet) c.assessor = AssessorConfig{};
+    if (*k == fields::RegionKind::LevelSet) c.assessor = baker::AssessorRegion{};
   } else if (!have_preset) {
     return r.missing("task.region", "point, ball or box, or task.preset = paper");
   }
@@ -340,4 +340,4 @@ Result<BakeConfig> load_bake_config(const std::string& path) {
   return c;
 }
 
-}  // namespace csef::cli
+}  // namespace csef::config

@@ -1,4 +1,4 @@
-#include "csef/cli/parse.hpp"
+#include "csef/config/parse.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -6,7 +6,7 @@
 #include <cmath>
 #include <numbers>
 
-namespace csef::cli {
+namespace csef::config {
 namespace {
 
 std::string quoted(std::string_view t) { return "'" + std::string(t) + "'"; }
@@ -152,4 +152,4 @@ Result<unsigned long long> parse_bytes(std::string_view text) {
   return static_cast<unsigned long long>(bytes);
 }
 
-}  // namespace csef::cli
+}  // namespace csef::config

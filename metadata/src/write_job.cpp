@@ -1,0 +1,59 @@
+#include "csef/metadata/write_job.hpp"
+
+#include "csef/formats/hdf5_io.hpp"
+#include "csef/formats/octomap_io.hpp"
+#include "csef/metadata/job_files.hpp"
+
+namespace csef::metadata {
+namespace {
+
+Result<std::vector<WrittenField>> write_tsef(const baker::BakeJob& job, const std::string& output,
+                                             const baker::BakeOptions& options) {
+  baker::TsefBakeOptions t;
+  t.threads = options.threads;
+  t.quiet = options.quiet;
+  t.max_memory = options.max_memory;
+  Result<std::vector<TsefProduct>> products = tsef_job_files(job, output, t);
+  if (!products) return make_error(products.error());
+  std::vector<WrittenField> written;
+  for (const TsefProduct& p : products.value()) {
+    if (Result<void> w = formats::write_field(p.path, p.file); !w) return make_error(w.error());
+    WrittenField f{p.path, p.side, p.file.kind, p.file.axes, {}, std::nullopt, p.stats};
+    if (job.octomap) {
+      const std::string ergo = with_suffix(p.path, ".ot"), color = with_suffix(p.path, ".color.ot");
+      if (Result<void> w = formats::write_ergo_octree(ergo, p.file); !w)
+        return make_error(w.error());
+      if (Result<void> w = formats::write_color_octree(color, p.file); !w)
+        return make_error(w.error());
+      f.trees = {ergo, color};
+    }
+    written.push_back(std::move(f));
+  }
+  return written;
+}
+
+}  // namespace
+
+std::string with_suffix(const std::string& path, const std::string& suffix) {
+  const std::size_t slash = path.find_last_of('/');
+  const std::size_t dot = path.find_last_of('.');
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return path + suffix;
+  return path.substr(0, dot) + suffix;
+}
+
+Result<std::vector<WrittenField>> write_job(const baker::BakeJob& job, const std::string& output,
+                                            const baker::BakeOptions& options) {
+  if (job.kind == "tsef") return write_tsef(job, output, options);
+  baker::BakeOptions o = options;
+  o.store_gradient = job.store_gradient;
+  Result<std::vector<BakeProduct>> products = csef_job_files(job, output, o);
+  if (!products) return make_error(products.error());
+  std::vector<WrittenField> written;
+  for (const BakeProduct& p : products.value()) {
+    if (Result<void> w = formats::write_field(p.path, p.file); !w) return make_error(w.error());
+    written.push_back({p.path, p.side, p.file.kind, p.file.axes, {}, p.stats, std::nullopt});
+  }
+  return written;
+}
+
+}  // namespace csef::metadata
