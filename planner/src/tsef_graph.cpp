@@ -59,4 +59,18 @@ Result<void> validate(const TsefGraph& g) {
   return {};
 }
 
+Result<TsefGraph> make_tsef_graph(std::vector<runtime::Axis> axes, std::vector<float> value,
+                                  const std::vector<float>& reachable, std::vector<float> q_star,
+                                  int dof) {
+  TsefGraph g;
+  g.axes = std::move(axes);
+  g.dof = dof;
+  g.value = std::move(value);
+  g.q_star = std::move(q_star);
+  g.reachable.reserve(reachable.size());
+  for (float v : reachable) g.reachable.push_back(v != 0.0f ? 1 : 0);
+  if (Result<void> valid = validate(g); !valid) return make_error(valid.error());
+  return g;
+}
+
 }  // namespace csef::planner

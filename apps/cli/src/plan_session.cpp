@@ -34,19 +34,14 @@ Result<PlannerKind> parse_planner(std::string_view text) {
 }
 
 Result<planner::TsefGraph> tsef_graph(const formats::FieldFile& f) {
-  planner::TsefGraph g;
-  for (const formats::AxisInfo& a : f.axes) g.axes.push_back(a.axis);
   const formats::Layer* reach = f.find_layer("reachable");
   const formats::Layer* q = f.find_layer("q_star");
   if (f.kind != "tsef" || !reach || !q)
     return make_error("not a TSEF file (kind tsef with layers value, reachable, q_star)");
-  g.dof = q->components;
-  g.value = f.value.data;
-  g.q_star = q->data;
-  g.reachable.reserve(reach->data.size());
-  for (float v : reach->data) g.reachable.push_back(v != 0.0f ? 1 : 0);
-  if (Result<void> valid = planner::validate(g); !valid) return make_error(valid.error());
-  return g;
+  std::vector<runtime::Axis> axes;
+  for (const formats::AxisInfo& a : f.axes) axes.push_back(a.axis);
+  return planner::make_tsef_graph(std::move(axes), f.value.data, reach->data, q->data,
+                                  q->components);
 }
 
 // Everything model-specific, held by the model's type.

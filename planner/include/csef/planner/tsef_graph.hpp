@@ -36,4 +36,11 @@ struct TsefGraph {
 /// values. An error is one line naming the fault.
 Result<void> validate(const TsefGraph& graph);
 
+/// The graph of a baked TSEF from its layers as a file stores them (docs/tsef.md): `value`
+/// (F_e per voxel, weighted rad), `reachable` (1 or 0 per voxel, any non-zero counts as 1)
+/// and `q_star` (dof per voxel, rad) on `axes` (m), validated. Errors as validate().
+Result<TsefGraph> make_tsef_graph(std::vector<runtime::Axis> axes, std::vector<float> value,
+                                  const std::vector<float>& reachable, std::vector<float> q_star,
+                                  int dof);
+
 }  // namespace csef::planner
