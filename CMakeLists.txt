@@ -30,6 +30,9 @@ cmake_dependent_option(CSEF_BUILD_PLANNER "Build csef::planner (needs fields and
                        "CSEF_BUILD_FIELDS" OFF)
 cmake_dependent_option(CSEF_BUILD_APPS "Build the csef tool (needs baker, formats, planner, Boost)"
                        ON "CSEF_BUILD_BAKER;CSEF_BUILD_FORMATS;CSEF_BUILD_PLANNER" OFF)
+cmake_dependent_option(CSEF_BUILD_PYTHON
+  "Build the Python module csef (needs baker, formats, planner; Python 3, NumPy, pybind11)" ON
+  "CSEF_BUILD_BAKER;CSEF_BUILD_FORMATS;CSEF_BUILD_PLANNER" OFF)
 option(CSEF_BUILD_TESTS "Build the Catch2 test suite of the parts that are built" ON)
 option(CSEF_BUILD_BENCH "Build the benchmarks of the parts that are built" ON)
 cmake_dependent_option(CSEF_BUILD_EXAMPLES "Build examples/ (and run them as tests)" ON
@@ -59,11 +62,14 @@ if(CSEF_BUILD_PLANNER)
     set(CSEF_NLOPT_TARGET NLopt::nlopt)
   endif()
 endif()
-if(CSEF_BUILD_APPS)
+if(CSEF_BUILD_PYTHON)
+  include(cmake/csef_python.cmake)  # turns CSEF_BUILD_PYTHON off when Python or pybind11 is missing
+endif()
+if(CSEF_BUILD_APPS OR CSEF_BUILD_PYTHON)
   find_package(Boost 1.74 REQUIRED COMPONENTS program_options)  # csef::config's INI parser
 endif()
 set(_parts runtime)
-foreach(_part FIELDS BAKER FORMATS PLANNER APPS TESTS BENCH EXAMPLES)
+foreach(_part FIELDS BAKER FORMATS PLANNER APPS PYTHON TESTS BENCH EXAMPLES)
   if(CSEF_BUILD_${_part})
     string(TOLOWER ${_part} _name)
     list(APPEND _parts ${_name})
@@ -98,12 +104,15 @@ endif()
 if(CSEF_BUILD_PLANNER)
   add_subdirectory(planner)
 endif()
-# Bake configs (INI) for the tool.
-if(CSEF_BUILD_APPS)
+# Bake configs (INI) for the tool and the Python module.
+if(CSEF_BUILD_APPS OR CSEF_BUILD_PYTHON)
   add_subdirectory(config)
 endif()
 if(CSEF_BUILD_APPS)
   add_subdirectory(apps)
+endif()
+if(CSEF_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()
 
 if(CSEF_BUILD_TESTS OR CSEF_BUILD_EXAMPLES)

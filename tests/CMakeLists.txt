@@ -34,4 +34,7 @@ if(CSEF_BUILD_APPS)
   add_subdirectory(planner)
   add_subdirectory(apps)
 endif()
+if(CSEF_BUILD_PYTHON AND CSEF_BUILD_APPS)
+  add_subdirectory(python)  # pytest, against the tool and the C++ runtime
+endif()
 add_subdirectory(install)

@@ -1,0 +1,20 @@
+"""csef: configuration-space ergonomic fields from Python (docs/python.md).
+
+    import csef
+    f = csef.load("out/upper_limb_4dof.h5")      # a baked field file
+    s = f.sample([0.0, 0.3, 0.0, 0.5])           # one point: s.value, s.gradient, s.status
+    values, gradients, statuses = f.sample(q)    # q of shape (n, D): NumPy arrays
+    csef.bake("configs/paper_2dof.ini", out="out/paper_2dof.h5")
+    csef.rula.score([0, 0.5, 0, 0.5])["score"]   # RULA grand score
+    csef.planner.case2(f2, q0, target)           # paths and Table I metrics
+
+Units: joint axes and postures in rad, task-space axes, hand paths and targets in m, field
+values in weighted rad (the CSEF f_e, the TSEF F_e), gradients per axis unit.
+"""
+
+from ._csef import (Axis, Error, Field, Sample, Samples, Status, __version__, bake, load,
+                    status_name)
+from . import planner, rula
+
+__all__ = ["Axis", "Error", "Field", "Sample", "Samples", "Status", "bake", "load", "planner",
+           "rula", "status_name", "__version__"]

@@ -1,0 +1,73 @@
+// csef.bake(config, out=..., threads=...): the `csef bake` command's library calls
+// (config::load_bake_config, metadata::write_job), its errors as csef.Error.
+#include <pybind11/stl.h>
+
+#include <optional>
+#include <string>
+
+#include "bindings.hpp"
+#include "csef/config/bake_config.hpp"
+#include "csef/metadata/write_job.hpp"
+
+namespace csef::python {
+namespace {
+
+py::list bake(const std::string& config_path, const std::optional<std::string>& out,
+              const std::optional<int> threads, bool quiet, unsigned long long max_memory) {
+  baker::BakeOptions options;
+  options.quiet = quiet;
+  options.max_memory = max_memory;
+  if (threads) {
+    if (*threads < 1 || *threads > 1024)
+      throw py::value_error("threads = " + std::to_string(*threads) + ": must be in 1..1024");
+    options.threads = *threads;
+  }
+  std::vector<metadata::WrittenField> written;
+  {
+    py::gil_scoped_release unlocked;
+    const baker::BakeJob job = take(config::load_bake_config(config_path));
+    const std::string path = out ? *out : job.output;
+    if (path.empty()) throw LibraryError("no output file: give out= or output.file in " + job.path);
+    written = take(metadata::write_job(job, path, options));
+  }
+  py::list result;
+  for (const metadata::WrittenField& f : written) {
+    py::dict d;
+    d["path"] = f.path;
+    d["kind"] = f.kind;
+    d["side"] = std::string(fields::to_string(f.side));
+    d["trees"] = f.trees;
+    if (f.csef) {
+      d["nodes"] = f.csef->nodes;
+      d["inside_nodes"] = f.csef->inside_nodes;
+      d["threads"] = f.csef->threads;
+      d["seconds"] = f.csef->seconds;
+    }
+    if (f.tsef) {
+      d["voxels"] = f.tsef->voxels;
+      d["reachable_voxels"] = f.tsef->reachable_voxels;
+      d["max_fk_error_m"] = f.tsef->max_fk_error;
+      d["threads"] = f.tsef->threads;
+      d["seconds"] = f.tsef->seconds;
+    }
+    result.append(d);
+  }
+  return result;
+}
+
+}  // namespace
+
+void bind_bake(py::module_& m) {
+  m.def("bake", &bake, py::arg("config"), py::kw_only(), py::arg("out") = py::none(),
+        py::arg("threads") = py::none(), py::arg("quiet") = true,
+        py::arg("max_memory") = 4ull << 30,
+        "Bakes a config (INI, docs/configs.md) as `csef bake` does and writes the field files "
+        "(and a 3-D TSEF's OctoMap trees): out= the output file (default: the config's "
+        "output.file; 'x.h5' becomes x_right.h5 / x_left.h5 for both arms), threads= the "
+        "OpenMP threads (1..1024, default all cores), quiet= no progress bar, max_memory= "
+        "refuse larger outputs (bytes). The GIL is released while baking. Returns one dict "
+        "per file written (path, kind, side, trees, nodes or voxels, threads, seconds). "
+        "Raises csef.Error with the tool's one-line message; a failed bake writes nothing.");
+}
+
+}  // namespace csef::python

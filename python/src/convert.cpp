@@ -1,0 +1,76 @@
+#include "convert.hpp"
+
+#include <cmath>
+#include <cstring>
+#include <string>
+
+namespace csef::python {
+
+Points to_points(const py::handle& q, int dim, const char* what, bool finite) {
+  const py::module_ np = py::module_::import("numpy");
+  py::array raw = np.attr("asarray")(q);
+  const char k = raw.dtype().kind();
+  if (k != 'f' && k != 'i' && k != 'u')
+    throw py::type_error(std::string(what) + " has dtype " + std::string(py::str(raw.dtype())) +
+                         ": expected real numbers (float or int)");
+  Points p;
+  if (raw.ndim() == 1 && raw.shape(0) == dim) {
+    p.single = true;
+    p.n = 1;
+  } else if (raw.ndim() == 2 && raw.shape(1) == dim) {
+    p.n = static_cast<std::size_t>(raw.shape(0));
+  } else {
+    std::string shape = "(";
+    for (py::ssize_t i = 0; i < raw.ndim(); ++i)
+      shape += (i ? ", " : "") + std::to_string(raw.shape(i));
+    shape += raw.ndim() == 1 ? ",)" : ")";
+    throw py::value_error(std::string(what) + " has shape " + shape + ": expected (" +
+                          std::to_string(dim) + ",) or (n, " + std::to_string(dim) + ")");
+  }
+  auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(raw);
+  if (!a) throw py::type_error(std::string(what) + ": cannot convert to float64");
+  p.data.resize(p.n * static_cast<std::size_t>(dim));
+  if (!p.data.empty()) std::memcpy(p.data.data(), a.data(), p.data.size() * sizeof(double));
+  if (finite) {
+    for (std::size_t i = 0; i < p.data.size(); ++i) {
+      if (std::isfinite(p.data[i])) continue;
+      const std::size_t row = i / static_cast<std::size_t>(dim),
+                        col = i % static_cast<std::size_t>(dim);
+      const std::string at = p.single
+                                 ? "[" + std::to_string(col) + "]"
+                                 : "[" + std::to_string(row) + ", " + std::to_string(col) + "]";
+      throw py::value_error(
+          std::string(what) + at + " is " + std::string(py::str(py::float_(p.data[i]))) +
+          ": coordinates must be finite (check=False returns status invalid_input)");
+    }
+  }
+  return p;
+}
+
+std::vector<double> to_vector(const py::handle& v, int size, const char* what) {
+  Points p = to_points(v, size, what, true);
+  if (!p.single)
+    throw py::value_error(std::string(what) + ": expected one vector of " + std::to_string(size) +
+                          " entries");
+  return p.data;
+}
+
+fields::JointVector to_joint_vector(const py::handle& v, int dof, const char* what) {
+  const std::vector<double> d = to_vector(v, dof, what);
+  return fields::to_joint_vector(d);
+}
+
+fields::TaskVector to_task_vector(const py::handle& v, int dim, const char* what) {
+  const std::vector<double> d = to_vector(v, dim, what);
+  fields::TaskVector t(dim);
+  for (int i = 0; i < dim; ++i) t[i] = d[static_cast<std::size_t>(i)];
+  return t;
+}
+
+py::array_t<double> to_array(const std::vector<double>& data, std::vector<py::ssize_t> shape) {
+  py::array_t<double> a(shape);
+  if (!data.empty()) std::memcpy(a.mutable_data(), data.data(), data.size() * sizeof(double));
+  return a;
+}
+
+}  // namespace csef::python

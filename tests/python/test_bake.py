@@ -1,0 +1,88 @@
+"""csef.bake writes the files `csef bake` writes, and fails with the tool's one-line errors."""
+
+import subprocess
+
+import h5py
+import numpy as np
+import pytest
+
+import csef
+from conftest import PLANAR, PLANAR_TSEF, TOOL, UPPER
+
+
+def layers(path):
+    with h5py.File(path, "r") as h:
+        return {k: h[k][()] for k in h.keys()}
+
+
+@pytest.mark.parametrize("text,name", [(PLANAR, "planar"), (PLANAR_TSEF, "planar_tsef")])
+def test_same_files_as_the_tool(fields, work, text, name):
+    out = work / f"py_{name}.h5"
+    written = csef.bake(str(fields[name + ".ini"]), out=str(out), threads=2)
+    assert [w["path"] for w in written] == [str(out)]
+    assert written[0]["kind"] == ("tsef" if "tsef" in name else "csef")
+    mine, theirs = layers(out), layers(fields[name])
+    assert mine.keys() == theirs.keys()
+    for k in mine:
+        np.testing.assert_array_equal(mine[k], theirs[k])
+    a, b = csef.load(str(out)), csef.load(str(fields[name]))
+    meta_a, meta_b = a.metadata, b.metadata
+    for volatile in ("created", "bake_seconds", "threads", "bake_threads", "source_path",
+                     "config_path"):
+        meta_a.pop(volatile, None)
+        meta_b.pop(volatile, None)
+    assert meta_a.keys() == meta_b.keys()
+
+
+def test_both_arms(fields, work):
+    written = csef.bake(str(fields["both.ini"]), out=str(work / "py_both.h5"), threads=1)
+    assert [(w["side"], w["path"]) for w in written] == [
+        ("right", str(work / "py_both_right.h5")), ("left", str(work / "py_both_left.h5"))]
+    for side in ("right", "left"):
+        np.testing.assert_array_equal(layers(work / f"py_both_{side}.h5")["value"],
+                                      layers(work / f"both_{side}.h5")["value"])
+
+
+def tool_error(args):
+    r = subprocess.run([TOOL, "bake", *args], capture_output=True, text=True)
+    assert r.returncode != 0
+    prefix = "csef bake: "
+    assert r.stderr.startswith(prefix)
+    return r.stderr[len(prefix):].strip()
+
+
+@pytest.mark.parametrize("edit", [
+    lambda t: t + "bogus = 1\n",                                   # unknown key (no section)
+    lambda t: t.replace("epsilon = 0.5", "epsilon = abc"),         # not a number
+    lambda t: t.replace("model = planar2", "model = hexapod"),     # unknown model
+    lambda t: t.replace("points = 61, 61", "points = 61, 61, 61"), # wrong count
+])
+def test_bad_config_same_message_as_the_tool(work, edit):
+    config = work / "bad.ini"
+    config.write_text(edit(PLANAR))
+    out = work / "never.h5"
+    expected = tool_error([str(config), "--out", str(out), "--quiet"])
+    with pytest.raises(csef.Error) as e:
+        csef.bake(str(config), out=str(out))
+    assert str(e.value) == expected
+    assert "\n" not in str(e.value) and not out.exists()
+
+
+def test_missing_config_and_output(work):
+    missing = str(work / "missing.ini")
+    with pytest.raises(csef.Error) as e:
+        csef.bake(missing, out=str(work / "x.h5"))
+    assert str(e.value) == tool_error([missing, "--out", str(work / "x.h5")])
+    config = work / "no_output.ini"
+    config.write_text(PLANAR)
+    with pytest.raises(csef.Error, match="no output file: give out= or output.file in "):
+        csef.bake(str(config))
+    with pytest.raises(csef.Error, match="dir' does not exist"):
+        csef.bake(str(config), out=str(work / "no" / "such" / "dir" / "x.h5"))
+
+
+def test_bad_threads(fields, work):
+    with pytest.raises(ValueError, match="threads = 0: must be in 1..1024"):
+        csef.bake(str(fields["planar.ini"]), out=str(work / "t.h5"), threads=0)
+    with pytest.raises(TypeError):
+        csef.bake(str(fields["planar.ini"]), out=str(work / "t.h5"), threads="two")

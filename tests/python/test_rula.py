@@ -1,0 +1,62 @@
+"""csef.rula.score against `csef score` on the same postures and subject."""
+
+import math
+import re
+import subprocess
+
+import numpy as np
+import pytest
+
+import csef
+from conftest import SOURCE, TOOL
+
+POSTURES = [[0.0, 0.0, 0.0, math.pi / 6], [0.3, 1.2, -0.4, -0.9], [1.5, 2.0, 0.5, 0.2],
+            [0.0, -0.9, 0.0, 1.0]]
+
+
+def tool_score(q, *extra):
+    out = subprocess.run([TOOL, "score", "--q", ",".join(repr(x) for x in q), *extra],
+                         capture_output=True, text=True, check=True).stdout
+    grand = int(re.search(r"grand score (\d)", out).group(1))
+    parts = re.search(r"RULA\s+upper arm (\d).*lower arm (\d)", out)
+    s = float(re.search(r"surrogate S = ([-0-9.e+]+)", out).group(1))
+    grad = [float(x) for x in re.search(r"dS/dq = \(([^)]*)\)", out).group(1).split(",")]
+    return grand, int(parts.group(1)), int(parts.group(2)), s, grad
+
+
+@pytest.mark.parametrize("q", POSTURES)
+@pytest.mark.parametrize("subject", [None, "configs/s2_carrying.ini"])
+def test_same_as_the_tool(q, subject):
+    extra = ["--subject", str(SOURCE / subject)] if subject else []
+    grand, upper, lower, s, grad = tool_score(q, *extra)
+    r = csef.rula.score(q, subject=str(SOURCE / subject) if subject else None)
+    assert (r["score"], r["upper_arm"], r["lower_arm"]) == (grand, upper, lower)
+    # The tool prints 6 significant digits.
+    assert float("%.6g" % r["surrogate"]["value"]) == s
+    assert [float("%.6g" % x) for x in r["surrogate"]["gradient"]] == grad
+
+
+def test_surrogate_gradient_by_central_differences():
+    q = np.array([0.3, 1.2, -0.4, -0.9])
+    g = csef.rula.score(q)["surrogate"]["gradient"]
+    h = 1e-6
+    for i in range(4):
+        e = np.zeros(4)
+        e[i] = h
+        fd = (csef.rula.score(q + e)["surrogate"]["value"] -
+              csef.rula.score(q - e)["surrogate"]["value"]) / (2 * h)
+        assert abs(fd - g[i]) <= 1e-6
+
+
+def test_left_arm_and_bad_input():
+    assert csef.rula.score([0, 0.5, 0, 0.5], arm="left")["arm"] == "left"
+    with pytest.raises(ValueError, match="arm 'middle': expected right or left"):
+        csef.rula.score([0, 0, 0, 0], arm="middle")
+    with pytest.raises(ValueError, match=r"q has shape \(3,\)"):
+        csef.rula.score([0, 0, 0])
+    with pytest.raises(ValueError, match="q\\[2\\] is nan"):
+        csef.rula.score([0, 0, float("nan"), 0])
+    with pytest.raises(csef.Error, match="field.model is planar2, not upper_limb4"):
+        csef.rula.score([0, 0, 0, 0], subject=str(SOURCE / "configs/paper_2dof.ini"))
+    with pytest.raises(csef.Error, match="cannot open config file"):
+        csef.rula.score([0, 0, 0, 0], subject="/nonexistent.ini")
