@@ -26,7 +26,7 @@ set_target_properties(csef_python PROPERTIES
   INSTALL_RPATH "$ORIGIN/${_to_libs}")
 
 # The pure-Python files, copied next to the extension on every build.
-set(_py_sources __init__.py __init__.pyi rula.py planner.py py.typed)
+set(_py_sources __init__.py __init__.pyi rula.py rula.pyi planner.py planner.pyi py.typed)
 set(_py_outputs "")
 foreach(_f ${_py_sources})
   add_custom_command(OUTPUT ${_pkg}/${_f}

@@ -168,3 +168,25 @@ def test_help_shows_docstrings():
     assert "GIL released" in csef.Field.sample.__doc__
     assert "csef.Error" in csef.load.__doc__
     assert "subject=" in csef.rula.score.__doc__
+
+
+def test_threads_sample_at_once_and_get_the_serial_answers(fields):
+    # The batch runs without the GIL: several Python threads sampling one field at once get
+    # exactly the answers of a serial run.
+    import threading
+    f = csef.load(str(fields["upper"]))
+    q = random_points(f, 20000, seed=11)
+    expected = f.sample(q)
+    results = [None] * 4
+
+    def work(i):
+        results[i] = f.sample(q)
+
+    threads = [threading.Thread(target=work, args=(i,)) for i in range(4)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    for r in results:
+        np.testing.assert_array_equal(r.values, expected.values)
+        np.testing.assert_array_equal(r.gradients, expected.gradients)
