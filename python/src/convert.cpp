@@ -7,8 +7,10 @@
 namespace csef::python {
 
 Points to_points(const py::handle& q, int dim, const char* what, bool finite) {
-  const py::module_ np = py::module_::import("numpy");
-  py::array raw = np.attr("asarray")(q);
+  // numpy.asarray, looked up once (the module keeps numpy imported; called with the GIL).
+  static const py::handle asarray =
+      py::object(py::module_::import("numpy").attr("asarray")).release();
+  py::array raw = asarray(q);
   const char k = raw.dtype().kind();
   if (k != 'f' && k != 'i' && k != 'u')
     throw py::type_error(std::string(what) + " has dtype " + std::string(py::str(raw.dtype())) +

@@ -2,6 +2,7 @@
 // (formats::to_runtime_grid), with batched lookups that run in C++ without the GIL.
 #include <pybind11/stl.h>
 
+#include <array>
 #include <cstring>
 #include <memory>
 #include <string>
@@ -39,17 +40,20 @@ py::object optional_layer(const Field& self, const char* name) {
   return l ? py::object(layer_array(self.open().file, *l)) : py::object(py::none());
 }
 
-// csef.Status (an enum.IntEnum made in bind_field; the module keeps it alive).
-py::handle& status_enum() {
-  static py::handle h;
-  return h;
+// The members of csef.Status (an enum.IntEnum made in bind_field), by code; held for the
+// life of the process.
+std::array<py::handle, 5>& status_members() {
+  static std::array<py::handle, 5> members;
+  return members;
 }
 
 struct Sample {
   double value = 0.0;
   py::array_t<double> gradient;
   runtime::Status status = runtime::Status::Ok;
-  py::object status_object() const { return status_enum()(static_cast<int>(status)); }
+  py::object status_object() const {
+    return py::reinterpret_borrow<py::object>(status_members()[static_cast<std::size_t>(status)]);
+  }
 };
 
 struct Samples {
@@ -125,7 +129,8 @@ void bind_field(py::module_& m) {
       "(check=False; value = grid maximum, gradient 0); DimensionMismatch and NotLoaded never "
       "come from Field.sample. Field.sample's statuses array holds these codes as uint8.";
   m.attr("Status") = status;
-  status_enum() = status.release();
+  for (std::size_t i = 0; i < status_members().size(); ++i)
+    status_members()[i] = status(static_cast<int>(i)).release();
   m.def(
       "status_name",
       [](int code) { return runtime::to_string(static_cast<runtime::Status>(code)); },
