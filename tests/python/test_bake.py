@@ -86,3 +86,27 @@ def test_bad_threads(fields, work):
         csef.bake(str(fields["planar.ini"]), out=str(work / "t.h5"), threads=0)
     with pytest.raises(TypeError):
         csef.bake(str(fields["planar.ini"]), out=str(work / "t.h5"), threads="two")
+
+
+def test_tsef_3d_with_octomap_trees(work):
+    # A coarse 3-D TSEF: csef.bake writes the HDF5 file and both OctoMap trees, byte for
+    # byte the files `csef bake` writes from the same config.
+    config = work / "upper_tsef.ini"
+    config.write_text(UPPER.format(arm="right")
+                      .replace("kind = csef", "kind = tsef")
+                      .replace("weights = 1, 1, 1, 2", "weights = 1, 1, 1, 2\np0 = 0, 0, 0")
+                      .replace("points = 9, 9, 9, 9", "spacing = 0.08")
+                      + "[output]\noctomap = true\n")
+    [w] = csef.bake(str(config), out=str(work / "py_upper_tsef.h5"))
+    assert w["kind"] == "tsef" and w["voxels"] > 0 and 0 < w["reachable_voxels"] <= w["voxels"]
+    assert w["trees"] == [str(work / "py_upper_tsef.ot"), str(work / "py_upper_tsef.color.ot")]
+    subprocess.run([TOOL, "bake", str(config), "--out", str(work / "tool_upper_tsef.h5"), "-q"],
+                   check=True, stdout=subprocess.DEVNULL)
+    for suffix in (".ot", ".color.ot"):
+        assert (work / ("py_upper_tsef" + suffix)).read_bytes() == \
+            (work / ("tool_upper_tsef" + suffix)).read_bytes()
+    mine, theirs = layers(work / "py_upper_tsef.h5"), layers(work / "tool_upper_tsef.h5")
+    for k in mine:
+        np.testing.assert_array_equal(mine[k], theirs[k])
+    f = csef.load(w["path"])
+    assert f.dim == 3 and f.q_star.shape[-1] == 4 and [a.units for a in f.axes] == ["m"] * 3
