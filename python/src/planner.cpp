@@ -5,6 +5,7 @@
 #include <pybind11/stl.h>
 
 #include <array>
+#include <memory>
 #include <optional>
 #include <string>
 
@@ -29,7 +30,10 @@ namespace {
 
 // A CSEF field with what the planners need from its metadata.
 struct CsefInputs {
-  const FieldData* data = nullptr;
+  // A copy of the field's grid, sharing its nodes: while a planner runs without the GIL,
+  // close() from another thread cannot free them, and setting the interpolation mode copies
+  // the grid instead of changing this one (AnyGrid's copy on write).
+  runtime::AnyGrid grid;
   fields::ArmModel model;
   fields::CsefDefinition analytic;
 };
@@ -57,12 +61,12 @@ CsefInputs csef_inputs(const Field& field, const char* what) {
   if (d.file.kind != "csef")
     throw py::value_error(std::string(what) + ": " + field.path + " is a " + d.file.kind +
                           " field, expected a csef (joint-space) field");
-  return {&d, arm_of(d.file), take(metadata::csef_from_file(d.file))};
+  return {d.grid, arm_of(d.file), take(metadata::csef_from_file(d.file))};
 }
 
 template <int D>
 const runtime::Grid<D>& grid_of(const CsefInputs& in, const char* what) {
-  const runtime::Grid<D>* g = in.data->grid.as<D>();
+  const runtime::Grid<D>* g = in.grid.as<D>();
   if (!g)
     throw py::value_error(std::string(what) + ": the field's dimension does not match its model");
   return *g;
