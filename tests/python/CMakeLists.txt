@@ -14,6 +14,7 @@ set(_env "PYTHONPATH=${PROJECT_BINARY_DIR}/python"
 foreach(_t field bake rula planner example install)
   add_test(NAME "python: test_${_t}.py"
            COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                   --basetemp=${CMAKE_CURRENT_BINARY_DIR}/pytest-${_t}  # its own, for ctest -j
                    ${CMAKE_CURRENT_SOURCE_DIR}/test_${_t}.py)
   set_tests_properties("python: test_${_t}.py" PROPERTIES ENVIRONMENT "${_env}" TIMEOUT 600)
 endforeach()
