@@ -19,7 +19,7 @@ namespace {
 
 fs::path scratch(const char* name) {
   const fs::path dir =
-      fs::temp_directory_path() / ("csef_write_job_" + std::to_string(::getpid())) / name;
+      fs::temp_directory_path() / ("csef_write_job_" + std::to_string(::getpid()) + "_" + name);
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
