@@ -1,0 +1,7 @@
+# csef::config: bake configs (INI files, docs/configs.md) read into a baker::BakeJob, and the
+# strict text-to-number parsing they share with the tool's arguments. Boost.Program_options
+# (its config-file parser) stays private.
+csef_add_library(config
+  SOURCES src/parse.cpp src/bake_config.cpp
+  PUBLIC csef_baker csef_fields csef_runtime
+  PRIVATE Boost::program_options)
