@@ -20,6 +20,15 @@ bool finite_state(const PandaState& s) noexcept {
          (!s.has_mass || s.mass.allFinite());
 }
 
+}  // namespace
+
+Vector7d CartesianImpedanceController::safe_torque(const Vector7d& dq) const noexcept {
+  const Vector7d tau = -options_.safe_joint_damping * dq;
+  return tau.allFinite() ? tau : Vector7d::Zero();
+}
+
+namespace {
+
 Vector6d stiffness_diagonal(double kt, double kr) noexcept {
   Vector6d k;
   k << kt, kt, kt, kr, kr, kr;
@@ -143,9 +152,7 @@ ControlOutput CartesianImpedanceController::update(const PandaState& s) noexcept
   if (!finite_state(s)) {
     // Safe answer: joint damping only (no pose, Jacobian or model is trusted), or nothing when
     // the velocity itself is bad; still rate-limited so the torque does not jump.
-    const Vector7d safe =
-        s.dq.allFinite() ? Vector7d(-options_.safe_joint_damping * s.dq) : Vector7d::Zero();
-    out = finish(safe, out);
+    out = finish(safe_torque(s.dq), out);
     out.status = ControlStatus::NonFiniteInput;
     return out;
   }
@@ -239,7 +246,7 @@ ControlOutput CartesianImpedanceController::update(const PandaState& s) noexcept
   out.task_inertia = have_lambda;
   if (!tau.allFinite()) {
     // Overflow in a finite but absurd state: answer like a non-finite input.
-    out = finish(Vector7d(-options_.safe_joint_damping * s.dq), out);
+    out = finish(safe_torque(s.dq), out);
     out.status = ControlStatus::NonFiniteInput;
     return out;
   }

@@ -152,6 +152,8 @@ class CartesianImpedanceController {
  private:
   explicit CartesianImpedanceController(const ImpedanceOptions& o) noexcept;
   ControlOutput finish(const Vector7d& tau, ControlOutput out) noexcept;
+  /// -safe_joint_damping dq, or 0 when that is not finite.
+  Vector7d safe_torque(const Vector7d& dq) const noexcept;
 
   ImpedanceOptions options_;
   bool started_ = false;
