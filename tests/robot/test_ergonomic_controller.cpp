@@ -1,5 +1,7 @@
 // The field-driven controller chains the online planner, the human model's FK, the contact
 // mapping and the impedance law: each link checked against its own computation.
+#include <cmath>
+
 #include <catch2/catch.hpp>
 
 #include "../planner/planner_test_util.hpp"
@@ -50,6 +52,27 @@ TEST_CASE("ergonomic controller: planner step -> hand FK -> contact mapping -> i
   const auto at = c->update(s, q_h);
   CHECK(at.step.status == planner::OnlineStatus::Reached);
   CHECK((at.robot_reference.position - s.O_T_EE.translation()).norm() < 1e-12);
+
+  // A non-finite human posture keeps the last end-effector reference.
+  const auto bad = c->update(s, Eigen::Vector4d(std::nan(""), 0, 0, 0));
+  CHECK(bad.step.status == planner::OnlineStatus::InvalidInput);
+  CHECK((bad.robot_reference.position - at.robot_reference.position).norm() == 0.0);
+  CHECK(bad.control.tau.allFinite());
+}
+
+TEST_CASE("ergonomic controller: a non-finite first posture keeps the start pose") {
+  const fields::UpperLimb4 arm;
+  const auto grid =
+      test::sample_grid<4>(fields::paper_upper_limb4_csef(), arm.info().lower, arm.info().upper, 5);
+  auto c = robot::ErgonomicController<fields::UpperLimb4>::create(grid, arm, {});
+  REQUIRE(c.ok());
+  const robot::PandaState s = test::panda_state(test::ready_posture());
+  const Eigen::Vector4d nan4 = Eigen::Vector4d::Constant(std::nan(""));
+  c->start(s, nan4);
+  const auto out = c->update(s, nan4);
+  CHECK(out.step.status == planner::OnlineStatus::InvalidInput);
+  CHECK((out.robot_reference.position - s.O_T_EE.translation()).norm() < 1e-12);
+  CHECK((c->impedance().commanded_target().position - s.O_T_EE.translation()).norm() < 1e-12);
 }
 
 TEST_CASE("ergonomic controller: the planar arm, a planner period, option errors") {

@@ -89,6 +89,8 @@ class ErgonomicController {
     }
     ticks_ = 0;
     last_ = Output{};
+    last_.robot_reference = impedance_.commanded_target();
+    if (q_human.allFinite()) last_.hand_reference = A::fk(arm_, q_human);
   }
 
   /// Case 2: the target posture q_d (rad, clamped to the limits); false when not finite.
@@ -97,14 +99,19 @@ class ErgonomicController {
   void clear_human_target() noexcept { planner_.clear_target(); }
 
   /// One tick: planner step (every planner_period_ticks), reference, impedance law. noexcept,
-  /// no allocation. A non-finite human posture makes the planner repeat its last reference.
+  /// no allocation. A non-finite human posture (planner status InvalidInput) keeps the last
+  /// end-effector reference.
   Output update(const PandaState& state, const Joints& q_human) noexcept {
     Output out = last_;
     if (impedance_.started() && ticks_ % options_.planner_period_ticks == 0) {
       out.step = planner_.step(q_human);
-      out.hand_reference = A::fk(arm_, out.step.q_ref);
-      out.robot_reference = mapping_.reference(out.hand_reference);
-      impedance_.set_target(out.robot_reference);
+      // A non-finite human posture keeps the last end-effector reference (the current pose
+      // right after start()), not the planner's fallback posture.
+      if (out.step.status != planner::OnlineStatus::InvalidInput) {
+        out.hand_reference = A::fk(arm_, out.step.q_ref);
+        out.robot_reference = mapping_.reference(out.hand_reference);
+        impedance_.set_target(out.robot_reference);
+      }
     }
     ++ticks_;
     out.control = impedance_.update(state);
