@@ -105,3 +105,27 @@ TEST_CASE("ergonomic controller: the planar arm, a planner period, option errors
   auto bad2 = robot::ErgonomicController<fields::PlanarArm2>::create(grid, arm, o);
   CHECK_THAT(bad2.error(), Catch::Contains("filter"));
 }
+
+TEST_CASE("ergonomic controller: with a lead the reference runs ahead, at most max_lead_rad") {
+  const fields::UpperLimb4 arm;
+  const auto grid =
+      test::sample_grid<4>(fields::paper_upper_limb4_csef(), arm.info().lower, arm.info().upper, 9);
+  robot::ErgonomicOptions o;
+  o.max_lead_rad = 0.05;
+  auto c = robot::ErgonomicController<fields::UpperLimb4>::create(grid, arm, o);
+  REQUIRE(c.ok());
+  const robot::PandaState s = test::panda_state(test::ready_posture());
+  const Eigen::Vector4d q_h(0.4, 0.8, -0.3, -0.6);  // the human does not move
+  c->start(s, q_h);
+  REQUIRE(c->set_human_target(Eigen::Vector4d(0.1, 0.2, 0.3, 0.4)));
+  double lead = 0.0;
+  for (int i = 0; i < 200; ++i) {
+    const auto out = c->update(s, q_h);
+    lead = (out.step.q_ref - q_h).norm();
+    CHECK(lead <= o.max_lead_rad + o.online.potential.step + 1e-12);
+  }
+  CHECK(lead >= o.max_lead_rad - 1e-9);  // it got there: 50 steps of 1 mrad
+  o.max_lead_rad = -1.0;
+  auto bad = robot::ErgonomicController<fields::UpperLimb4>::create(grid, arm, o);
+  CHECK_THAT(bad.error(), Catch::Contains("max_lead_rad"));
+}

@@ -15,6 +15,7 @@
 //   loop: auto out = c->update(panda_state, q_human);   // send out.control.tau
 #pragma once
 
+#include <cmath>
 #include <string>
 
 #include "csef/planner/arm.hpp"
@@ -39,6 +40,12 @@ struct ErgonomicOptions {
   /// The planner and the reference are updated every this many ticks (>= 1); the impedance
   /// law runs every tick.
   int planner_period_ticks = 1;
+  /// How far (rad, joint-space norm) the reference may lead the measured human posture. 0:
+  /// every step starts from the measured posture, as the online planner is defined, so the
+  /// reference leads by one step. > 0: the step starts from the last reference, pulled back
+  /// to within this distance of the measured posture, so the reference runs up to this far
+  /// ahead and the impedance law guides a human who does not move by themselves.
+  double max_lead_rad = 0.0;
 
   static planner::OnlineOptions default_online() {
     planner::OnlineOptions o;
@@ -70,6 +77,9 @@ class ErgonomicController {
     if (options.planner_period_ticks < 1) {
       return make_error("ergonomic controller: planner_period_ticks must be >= 1");
     }
+    if (!(options.max_lead_rad >= 0.0) || !std::isfinite(options.max_lead_rad)) {
+      return make_error("ergonomic controller: max_lead_rad must be finite and >= 0 (rad)");
+    }
     auto imp = CartesianImpedanceController::create(options.impedance);
     if (!imp) return with_context("ergonomic controller", imp);
     auto op = Planner::create(field, arm, options.online);
@@ -88,6 +98,7 @@ class ErgonomicController {
                                         hand_point(A::fk(arm_, q_human)), state.O_T_EE);
     }
     ticks_ = 0;
+    has_last_q_ref_ = false;
     last_ = Output{};
     last_.robot_reference = impedance_.commanded_target();
     if (q_human.allFinite()) last_.hand_reference = A::fk(arm_, q_human);
@@ -98,19 +109,22 @@ class ErgonomicController {
   /// Back to Case 1 (gradient flow toward Omega).
   void clear_human_target() noexcept { planner_.clear_target(); }
 
-  /// One tick: planner step (every planner_period_ticks), reference, impedance law. noexcept,
+  /// One tick: planner step (every planner_period_ticks; its f_e and distance are those of
+  /// the posture it stepped from), reference, impedance law. noexcept,
   /// no allocation. A non-finite human posture (planner status InvalidInput) keeps the last
   /// end-effector reference.
   Output update(const PandaState& state, const Joints& q_human) noexcept {
     Output out = last_;
     if (impedance_.started() && ticks_ % options_.planner_period_ticks == 0) {
-      out.step = planner_.step(q_human);
+      out.step = planner_.step(planning_base(q_human));
       // A non-finite human posture keeps the last end-effector reference (the current pose
       // right after start()), not the planner's fallback posture.
       if (out.step.status != planner::OnlineStatus::InvalidInput) {
         out.hand_reference = A::fk(arm_, out.step.q_ref);
         out.robot_reference = mapping_.reference(out.hand_reference);
         impedance_.set_target(out.robot_reference);
+        last_q_ref_ = out.step.q_ref;
+        has_last_q_ref_ = true;
       }
     }
     ++ticks_;
@@ -134,6 +148,18 @@ class ErgonomicController {
         mapping_(o.mapping),
         options_(o) {}
 
+  /// The posture the planner steps from: the measured one, or with a lead the last
+  /// reference pulled back to within max_lead_rad of it.
+  Joints planning_base(const Joints& q_human) const noexcept {
+    if (!(options_.max_lead_rad > 0.0) || !has_last_q_ref_ || !q_human.allFinite()) {
+      return q_human;
+    }
+    const Joints lead = last_q_ref_ - q_human;
+    const double n = lead.norm();
+    if (n <= options_.max_lead_rad) return last_q_ref_;
+    return q_human + (options_.max_lead_rad / n) * lead;
+  }
+
   static Eigen::Vector3d hand_point(const Eigen::Vector3d& p) noexcept { return p; }
   static Eigen::Vector3d hand_point(const Eigen::Vector2d& p) noexcept {
     return Eigen::Vector3d(p.x(), p.y(), 0.0);
@@ -145,6 +171,8 @@ class ErgonomicController {
   HandToRobot mapping_;
   ErgonomicOptions options_;
   long ticks_ = 0;
+  Joints last_q_ref_ = Joints::Zero();
+  bool has_last_q_ref_ = false;
   Output last_;
 };
 
