@@ -28,6 +28,8 @@ cmake_dependent_option(CSEF_BUILD_BAKER "Build csef::baker (needs fields and Ope
                        "CSEF_BUILD_FIELDS" OFF)
 cmake_dependent_option(CSEF_BUILD_PLANNER "Build csef::planner (needs fields and NLopt)" ON
                        "CSEF_BUILD_FIELDS" OFF)
+cmake_dependent_option(CSEF_BUILD_ROBOT "Build csef::robot (impedance controller, references; needs planner)"
+                       ON "CSEF_BUILD_PLANNER" OFF)
 cmake_dependent_option(CSEF_BUILD_APPS "Build the csef tool (needs baker, formats, planner, Boost)"
                        ON "CSEF_BUILD_BAKER;CSEF_BUILD_FORMATS;CSEF_BUILD_PLANNER" OFF)
 cmake_dependent_option(CSEF_BUILD_PYTHON
@@ -70,7 +72,7 @@ if(CSEF_BUILD_APPS OR CSEF_BUILD_PYTHON)
   find_package(Boost 1.74 REQUIRED COMPONENTS program_options)  # csef::config's INI parser
 endif()
 set(_parts runtime)
-foreach(_part FIELDS BAKER FORMATS PLANNER APPS PYTHON TESTS BENCH EXAMPLES)
+foreach(_part FIELDS BAKER FORMATS PLANNER ROBOT APPS PYTHON TESTS BENCH EXAMPLES)
   if(CSEF_BUILD_${_part})
     string(TOLOWER ${_part} _name)
     list(APPEND _parts ${_name})
@@ -108,6 +110,9 @@ endif()
 # Bake configs (INI) for the tool and the Python module.
 if(CSEF_BUILD_APPS OR CSEF_BUILD_PYTHON)
   add_subdirectory(config)
+endif()
+if(CSEF_BUILD_ROBOT)
+  add_subdirectory(robot)
 endif()
 if(CSEF_BUILD_APPS)
   add_subdirectory(apps)

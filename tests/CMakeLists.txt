@@ -40,4 +40,7 @@ endif()
 if(CSEF_BUILD_PYTHON AND CSEF_BUILD_APPS)
   add_subdirectory(python)  # pytest, against the tool and the C++ runtime
 endif()
+if(CSEF_BUILD_ROBOT)
+  add_subdirectory(robot)
+endif()
 add_subdirectory(install)
