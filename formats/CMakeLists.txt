@@ -12,7 +12,9 @@ add_library(csef_formats
   src/attributes.cpp
   src/chunking.cpp
   src/atomic_file.cpp
+  src/superblock.cpp
   src/open_file.cpp
+  src/input_file.cpp
   # the csef HDF5 schema
   src/schema_writer.cpp
   src/read_helpers.cpp

@@ -1,8 +1,12 @@
-// Attribute I/O. Strings are written as variable-length UTF-8 because that is what h5py,
-// netCDF-4 and xarray read back as native str; fixed-length strings are accepted on read so
-// files touched by other tools stay readable.
+// Attribute I/O. Strings are written as fixed-length, NUL-terminated UTF-8: a variable-length
+// string lives in the file's global heap, which HDF5 does not checksum and whose damaged
+// records crash the library on read (H5HG_read); a fixed-length string is stored in the
+// checksummed object header itself. h5py, netCDF-4 and xarray read both kinds (h5py as
+// bytes or str). Variable-length strings are still read, so files of schema version 1 and
+// files written by other tools stay readable.
 #include "attributes.hpp"
 
+#include <algorithm>
 #include <type_traits>
 #include <variant>
 
@@ -48,12 +52,18 @@ Result<void> create_and_write(hid_t obj, const std::string& name, hid_t file_typ
 
 Result<void> write_strings(hid_t obj, const std::string& name, const std::vector<std::string>& v,
                            bool scalar) {
-  auto t = vlen_string_type(H5T_CSET_UTF8);
-  if (!t) return make_error(t.error());
-  std::vector<const char*> ptrs;
-  ptrs.reserve(v.size());
-  for (const std::string& s : v) ptrs.push_back(s.c_str());
-  return create_and_write(obj, name, t->get(), t->get(), scalar, v.size(), ptrs.data());
+  // One size for all elements: the longest plus its terminating NUL (validate_field refuses
+  // NUL inside strings, so the terminator is unambiguous).
+  std::size_t size = 1;
+  for (const std::string& s : v) size = std::max(size, s.size() + 1);
+  DatatypeHandle t(H5Tcopy(H5T_C_S1));
+  if (!t || H5Tset_size(t.get(), size) < 0 || H5Tset_strpad(t.get(), H5T_STR_NULLTERM) < 0 ||
+      H5Tset_cset(t.get(), H5T_CSET_UTF8) < 0) {
+    return hdf5_error("cannot create a string datatype");
+  }
+  std::vector<char> buf(std::max<std::size_t>(v.size(), 1) * size, '\0');
+  for (std::size_t i = 0; i < v.size(); ++i) v[i].copy(buf.data() + i * size, v[i].size());
+  return create_and_write(obj, name, t.get(), t.get(), scalar, v.size(), buf.data());
 }
 
 // Reads n strings of any HDF5 string type (variable or fixed length, any padding).

@@ -9,6 +9,23 @@
 
 namespace csef::formats::detail {
 
+std::string not_regular_phrase(std::filesystem::file_type type) {
+  namespace fs = std::filesystem;
+  switch (type) {
+    case fs::file_type::directory:
+      return "is a directory, not a regular file";
+    case fs::file_type::fifo:
+      return "is a FIFO, not a regular file";
+    case fs::file_type::character:
+    case fs::file_type::block:
+      return "is a device, not a regular file";
+    case fs::file_type::socket:
+      return "is a socket, not a regular file";
+    default:
+      return "is not a regular file";
+  }
+}
+
 Result<FileHandle> open_for_read(const std::string& path) {
   namespace fs = std::filesystem;
   std::error_code ec;
@@ -18,6 +35,8 @@ Result<FileHandle> open_for_read(const std::string& path) {
   }
   if (!fs::exists(st)) return make_error(path + ": no such file");
   if (fs::is_directory(st)) return make_error(path + ": is a directory, not a file");
+  // A FIFO would block the reader forever and a device would feed it endless bytes.
+  if (!fs::is_regular_file(st)) return make_error(path + ": " + not_regular_phrase(st.type()));
 
   // H5Fis_hdf5 looks for the superblock signature only, so it is cheap and tells a text or
   // NumPy file apart from a damaged HDF5 file.
@@ -27,7 +46,12 @@ Result<FileHandle> open_for_read(const std::string& path) {
   }
   if (is_hdf5 == 0) return make_error(path + ": not an HDF5 file");
 
-  FileHandle f(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT));
+  // Strong close: closing the file closes whatever an error path may have left open in it.
+  PlistHandle fapl(H5Pcreate(H5P_FILE_ACCESS));
+  if (!fapl || H5Pset_fclose_degree(fapl.get(), H5F_CLOSE_STRONG) < 0) {
+    return hdf5_error(path + ": cannot create file access properties");
+  }
+  FileHandle f(H5Fopen(path.c_str(), H5F_ACC_RDONLY, fapl.get()));
   if (!f) {
     const std::string detail = hdf5_error_detail();
     // HDF5 compares the end-of-file address recorded in the superblock with the real size.

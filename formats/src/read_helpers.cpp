@@ -21,8 +21,30 @@ Result<DatasetHandle> open_dataset(hid_t file, const std::string& name, const st
     hdf5_error_detail();  // discard
     return make_error(what + " is missing");
   }
+  // Only hard links: a soft or external link would make the reader open another object or
+  // another file (any path on the machine) named by the file's author.
+  H5L_info_t link{};
+  if (H5Lget_info(file, name.c_str(), &link, H5P_DEFAULT) < 0) {
+    return hdf5_error(what + " cannot be inspected");
+  }
+  if (link.type != H5L_TYPE_HARD) {
+    return make_error(what + " is a " + (link.type == H5L_TYPE_EXTERNAL ? "external" : "soft") +
+                      " link; csef files hold their datasets themselves");
+  }
   DatasetHandle ds(H5Dopen2(file, name.c_str(), H5P_DEFAULT));
   if (!ds) return hdf5_error(what + " cannot be opened as a dataset");
+  // External raw storage (H5Pset_external) or a virtual dataset reads its values from other
+  // files: a crafted field could read /etc/passwd or block on a FIFO. csef stores values
+  // inside the file only (contiguous, compact or chunked).
+  PlistHandle dcpl(H5Dget_create_plist(ds.get()));
+  if (!dcpl) return hdf5_error(what + ": cannot read the storage properties");
+  const int external = H5Pget_external_count(dcpl.get());
+  const H5D_layout_t layout = H5Pget_layout(dcpl.get());
+  if (external < 0 || layout < 0) return hdf5_error(what + ": cannot read the storage properties");
+  if (external > 0) return make_error(what + " stores its values in external files; refused");
+  if (layout != H5D_CONTIGUOUS && layout != H5D_CHUNKED && layout != H5D_COMPACT) {
+    return make_error(what + " is a virtual dataset (values from other files); refused");
+  }
   return ds;
 }
 

@@ -10,6 +10,7 @@
 #include <new>
 
 #include "attributes.hpp"
+#include "csef/formats/checksum.hpp"
 #include "csef/formats/hdf5_io.hpp"
 #include "csef/formats/schema.hpp"
 #include "hdf5_handle.hpp"
@@ -54,9 +55,10 @@ Result<SchemaHeader> read_schema_header(hid_t file) {
   }
   auto version = read_int_attribute(file, schema::kVersionAttr);
   if (!version) return make_error("root " + version.error());
-  if (version.value() != kSchemaVersion) {
+  if (version.value() < kOldestSchemaVersion || version.value() > kSchemaVersion) {
     return make_error("unsupported " + std::string(schema::kVersionAttr) + " " +
-                      std::to_string(version.value()) + " (this build reads version " +
+                      std::to_string(version.value()) + " (this build reads versions " +
+                      std::to_string(kOldestSchemaVersion) + " to " +
                       std::to_string(kSchemaVersion) + ")");
   }
   h.version = version.value();
@@ -126,6 +128,19 @@ Result<FieldFile> read_schema(hid_t file) {
   // The same rules as write_field, so a file edited by other tools cannot smuggle in a
   // field write_field would have refused (duplicate layers, wrong gradient width, ...).
   if (auto r = validate_field(field); !r) return make_error(r.error());
+  // Last, so that a file edited into something invalid is reported as such: the definition
+  // checksum then catches every edit that left a valid but different field (a shifted axis,
+  // a changed q_opt or weight, a renamed unit), which no structural check can see.
+  if (header->version >= 2) {
+    auto stored = read_string_attribute(file, schema::kDefinitionChecksumAttr);
+    if (!stored) return make_error("root " + stored.error());
+    const std::string computed = definition_checksum(field);
+    if (stored.value() != computed) {
+      return make_error("definition checksum mismatch (stored " + stored.value() +
+                        ", axes, layers and attributes give " + computed +
+                        "): the metadata was modified or damaged after writing");
+    }
+  }
   return field;
 }
 

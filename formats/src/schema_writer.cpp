@@ -3,9 +3,13 @@
 // is attached to the scales of its dimensions so netCDF-4/xarray see named dimensions.
 #include "schema_writer.hpp"
 
+#include <fcntl.h>
 #include <hdf5_hl.h>
+#include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <map>
 #include <vector>
 
@@ -15,6 +19,7 @@
 #include "csef/formats/schema.hpp"
 #include "hdf5_error.hpp"
 #include "hdf5_handle.hpp"
+#include "superblock.hpp"
 
 namespace csef::formats::detail {
 namespace {
@@ -66,6 +71,7 @@ Result<void> write_root_attributes(hid_t file, const FieldFile& field,
       {schema::kConventionsAttr, std::string(schema::kConventions)},
       {schema::kAxesAttr, axis_names},
       {schema::kLayersAttr, layer_names},
+      {schema::kDefinitionChecksumAttr, definition_checksum(field)},
   };
   for (const Attribute& a : fixed) {
     if (auto r = write_attribute(file, a.name, a.value); !r) return make_error("root " + r.error());
@@ -166,11 +172,14 @@ Result<void> write_layer(hid_t file, const Layer& l, const std::vector<DatasetHa
   const std::vector<std::uint64_t> chunk64 = chunk_shape(dims64, sizeof(float));
   const std::vector<hsize_t> chunk(chunk64.begin(), chunk64.end());
   // Shuffle groups the bytes of the floats by significance, which deflate then compresses
-  // far better than interleaved float bytes (smooth fields share exponent bytes).
+  // far better than interleaved float bytes (smooth fields share exponent bytes). Fletcher32
+  // comes last, so it checksums the stored bytes: a damaged chunk is refused by HDF5 before
+  // the inflater sees it.
   if (H5Pset_chunk(dcpl->get(), static_cast<int>(chunk.size()), chunk.data()) < 0 ||
       H5Pset_shuffle(dcpl->get()) < 0 ||
       (options.deflate_level > 0 &&
        H5Pset_deflate(dcpl->get(), static_cast<unsigned>(options.deflate_level)) < 0) ||
+      H5Pset_fletcher32(dcpl->get()) < 0 ||
       H5Pset_fill_time(dcpl->get(), H5D_FILL_TIME_NEVER) < 0) {
     return hdf5_error(what + ": cannot set up chunking and compression");
   }
@@ -223,6 +232,27 @@ Result<void> write_contents(hid_t file, const FieldFile& field, const WriteOptio
   return {};
 }
 
+// Creates `path` exclusively (never through a symlink) and writes all of `bytes` to it.
+Result<void> write_new_file(const std::string& path, const std::vector<char>& bytes) {
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666);
+  if (fd < 0) return make_error(std::string("cannot create the file: ") + std::strerror(errno));
+  std::size_t done = 0;
+  while (done < bytes.size()) {
+    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      const int err = n < 0 ? errno : ENOSPC;
+      ::close(fd);
+      return make_error(std::string("cannot write the file: ") + std::strerror(err));
+    }
+    done += static_cast<std::size_t>(n);
+  }
+  if (::close(fd) != 0) {
+    return make_error(std::string("cannot write the file: ") + std::strerror(errno));
+  }
+  return {};
+}
+
 }  // namespace
 
 Result<void> write_schema_file(const std::string& file, const FieldFile& field,
@@ -238,14 +268,37 @@ Result<void> write_schema_file(const std::string& file, const FieldFile& field,
       H5Pset_link_creation_order(fcpl.get(), kOrder) < 0) {
     return hdf5_error("cannot create file properties");
   }
-  FileHandle f(H5Fcreate(file.c_str(), H5F_ACC_EXCL, fcpl.get(), H5P_DEFAULT));
-  if (!f) return hdf5_error("cannot create the temporary file '" + file + "'");
-  // Every object handle lives inside write_contents and is closed when it returns, so the
-  // H5Fclose below really closes (and finishes writing) the file.
-  if (auto r = write_contents(f.get(), field, options); !r) return r;
-  if (H5Fflush(f.get(), H5F_SCOPE_GLOBAL) < 0) return hdf5_error("cannot flush the file");
-  if (!f.close()) return hdf5_error("cannot close the file");
-  return {};
+  // The 1.10 file format checksums every piece of metadata (superblock, object headers,
+  // B-trees, heaps of the new format), so a damaged file is an error on read instead of a
+  // crash inside HDF5. The file is built in memory (the core driver, no backing store) and
+  // written to disk by us: HDF5 then never meets an I/O error. It does not survive one: an
+  // H5Fclose that fails to write leaves a half-closed file behind that crashes the library's
+  // shutdown at exit (HDF5 1.10, H5F__close_cb). Strong close: H5Fclose closes every object
+  // still open in the file, so no error path leaves an identifier behind.
+  PlistHandle fapl(H5Pcreate(H5P_FILE_ACCESS));
+  constexpr std::size_t kIncrement = 1 << 20;
+  if (!fapl || H5Pset_libver_bounds(fapl.get(), H5F_LIBVER_V110, H5F_LIBVER_V110) < 0 ||
+      H5Pset_fclose_degree(fapl.get(), H5F_CLOSE_STRONG) < 0 ||
+      H5Pset_fapl_core(fapl.get(), kIncrement, false) < 0) {
+    return hdf5_error("cannot create file access properties");
+  }
+  std::vector<char> image;
+  {
+    FileHandle f(H5Fcreate(file.c_str(), H5F_ACC_EXCL, fcpl.get(), fapl.get()));
+    if (!f) return hdf5_error("cannot create the file in memory");
+    // Every object handle lives inside write_contents and is closed when it returns.
+    if (auto r = write_contents(f.get(), field, options); !r) return r;
+    if (H5Fflush(f.get(), H5F_SCOPE_GLOBAL) < 0) return hdf5_error("cannot flush the file");
+    const ssize_t size = H5Fget_file_image(f.get(), nullptr, 0);
+    if (size <= 0) return hdf5_error("cannot size the file image");
+    image.resize(static_cast<std::size_t>(size));
+    if (H5Fget_file_image(f.get(), image.data(), image.size()) != size) {
+      return hdf5_error("cannot copy the file image");
+    }
+    if (!f.close()) return hdf5_error("cannot close the file");
+  }
+  if (auto r = reseal_superblock(image); !r) return r;
+  return write_new_file(file, image);
 }
 
 }  // namespace csef::formats::detail

@@ -164,7 +164,8 @@ namespace schema {
 
 bool is_reserved_attribute(const std::string& name) noexcept {
   for (const char* r :
-       {kSchemaAttr, kVersionAttr, kKindAttr, kConventionsAttr, kAxesAttr, kLayersAttr}) {
+       {kSchemaAttr, kVersionAttr, kKindAttr, kConventionsAttr, kAxesAttr, kLayersAttr,
+        kDefinitionChecksumAttr}) {
     if (name == r) return true;
   }
   return false;

@@ -37,7 +37,7 @@ std::string run_python(const std::string& code, const std::string& file, int& rc
 
 }  // namespace
 
-TEST_CASE("h5py sees the dimension scales and str attributes", "[formats][interop]") {
+TEST_CASE("h5py sees the dimension scales and the UTF-8 string attributes", "[formats][interop]") {
   if (!have_h5py()) {
     WARN("/usr/bin/python3 has no h5py; skipping the interoperability check");
     return;
@@ -49,6 +49,9 @@ TEST_CASE("h5py sees the dimension scales and str attributes", "[formats][intero
   REQUIRE(write_field(path, f).ok());
 
   const std::string code = R"(import sys, h5py
+# Fixed-length strings (schema version 2) come back from h5py as numpy.bytes_ (UTF-8).
+def text(x):
+    return x.decode('utf-8') if isinstance(x, bytes) else x
 f = h5py.File(sys.argv[1], 'r')
 v = f['value']
 print('value dims', [v.dims[i][0].name for i in range(3)])
@@ -56,17 +59,18 @@ print('value labels', [v.dims[i].label for i in range(3)])
 g = f['gradient']
 print('gradient dims', [g.dims[i][0].name for i in range(4)])
 print('q0 is scale', h5py.h5ds.is_scale(f['q0'].id), f['q0'].dtype, f['value'].dtype)
-print('kind', type(f.attrs['kind']).__name__, f.attrs['kind'])
-print('schema', f.attrs['csef_schema'], int(f.attrs['csef_schema_version']))
-print('regions', [type(s).__name__ for s in f.attrs['regions']], list(f.attrs['regions']))
-print('units', f['q0'].attrs['units'], f['value'].attrs['long_name'])
+print('kind', type(text(f.attrs['kind'])).__name__, text(f.attrs['kind']))
+print('schema', text(f.attrs['csef_schema']), int(f.attrs['csef_schema_version']))
+print('regions', [type(text(s)).__name__ for s in f.attrs['regions']], [text(s) for s in f.attrs['regions']])
+print('units', text(f['q0'].attrs['units']), text(f['value'].attrs['long_name']))
 print('chunks', v.chunks is not None, v.compression, v.shuffle)
 def fnv1a64(data):
     h = 0xcbf29ce484222325
     for b in data:
         h = ((h ^ b) * 0x100000001b3) & 0xffffffffffffffff
     return 'fnv1a64:%016x' % h
-print('checksum', fnv1a64(g[...].astype('<f4').tobytes()) == g.attrs['checksum'])
+print('checksum', fnv1a64(g[...].astype('<f4').tobytes()) == text(g.attrs['checksum']))
+print('fletcher32', v.fletcher32)
 )";
   int rc = 0;
   const std::string out = run_python(code, path, rc);
@@ -76,11 +80,12 @@ print('checksum', fnv1a64(g[...].astype('<f4').tobytes()) == g.attrs['checksum']
   CHECK(out.find("gradient dims ['/q0', '/q1', '/q2', '/component']") != std::string::npos);
   CHECK(out.find("q0 is scale True float64 float32") != std::string::npos);
   CHECK(out.find("kind str csef") != std::string::npos);
-  CHECK(out.find("schema csef-field 1") != std::string::npos);
+  CHECK(out.find("schema csef-field 2") != std::string::npos);
   CHECK(out.find("regions ['str', 'str'] ['shoulder', 'elbow']") != std::string::npos);
   CHECK(out.find("units rad ergonomic cost") != std::string::npos);
   CHECK(out.find("chunks True gzip True") != std::string::npos);
   CHECK(out.find("checksum True") != std::string::npos);  // the documented definition
+  CHECK(out.find("fletcher32 True") != std::string::npos);
 }
 
 TEST_CASE("read_field reads a file written by h5py from the documented schema",

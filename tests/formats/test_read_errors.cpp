@@ -83,9 +83,9 @@ TEST_CASE("read_field: unsupported schema version", "[formats][read_errors]") {
   TempDir dir;
   const std::string path = good_file(dir);
   SECTION("newer") {
-    test::set_int_attr(path, "/", "csef_schema_version", 2);
+    test::set_int_attr(path, "/", "csef_schema_version", 3);
     require_error(read_field(path), path,
-                  "unsupported csef_schema_version 2 (this build reads version 1)");
+                  "unsupported csef_schema_version 3 (this build reads versions 1 to 2)");
   }
   SECTION("zero") {
     test::set_int_attr(path, "/", "csef_schema_version", 0);
@@ -185,7 +185,11 @@ TEST_CASE("read_field: checksum mismatch", "[formats][read_errors]") {
     // Shuffled storage: the first n bytes are the low bytes of the n floats, so this
     // changes one value's least significant bits and nothing else.
     test::flip_byte_in_first_chunk(path, "value", 3);
-    require_error(read_field(path), path, "layer 'value': checksum mismatch");
+    // HDF5's Fletcher32 on the chunk notices first; the layer checksum is the second line of
+    // defence (files of schema version 1 have no Fletcher32).
+    require_error(read_field(path), path,
+                  "layer 'value': cannot read the data (damaged file?) (HDF5: data error "
+                  "detected by Fletcher32 checksum)");
   }
   SECTION("a byte flipped on disk (deflated chunk)") {
     const std::string path = good_file(dir, 6);

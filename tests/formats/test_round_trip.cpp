@@ -129,6 +129,8 @@ TEST_CASE("fixed-length string attributes from other tools are read as strings",
   TempDir dir;
   const std::string path = dir.file("f.h5");
   REQUIRE(write_field(path, test::small_field()).ok());
+  // Another tool's edit of a version 1 file (no definition checksum, which would refuse it).
+  test::set_int_attr(path, "/", "csef_schema_version", 1);
   test::set_fixed_string_attr(path, "/", "history", "edited", 16);
   test::set_fixed_string_attr(path, "value", "units", "J", 4);
   auto r = read_field(path);

@@ -14,6 +14,8 @@ inline constexpr const char* kKindAttr = "kind";                    ///< string,
 inline constexpr const char* kConventionsAttr = "Conventions";      ///< string, kConventions
 inline constexpr const char* kAxesAttr = "csef_axes";      ///< string[D], axis names, axis 0 first
 inline constexpr const char* kLayersAttr = "csef_layers";  ///< string[L], layer dataset names
+/// string, definition_checksum() of the field (checksum.hpp); schema version 2 and later.
+inline constexpr const char* kDefinitionChecksumAttr = "csef_definition_checksum";
 inline constexpr const char* kConventions = "CF-1.8";
 
 // Attributes of the coordinate and layer datasets.

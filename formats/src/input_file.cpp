@@ -1,0 +1,37 @@
+#include "csef/formats/input_file.hpp"
+
+#include <filesystem>
+#include <system_error>
+
+#include "open_file.hpp"
+
+namespace csef::formats {
+
+Result<void> check_regular_file(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::file_status st = fs::status(path, ec);
+  if (ec && ec != std::errc::no_such_file_or_directory) {
+    return make_error(path + ": cannot access: " + ec.message());
+  }
+  if (!fs::exists(st)) return make_error(path + ": no such file");
+  if (!fs::is_regular_file(st)) {
+    return make_error(path + ": " + detail::not_regular_phrase(st.type()));
+  }
+  return {};
+}
+
+Result<void> check_output_target(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  // symlink_status: a symlink itself is replaced by rename(), whatever it points to.
+  const fs::file_status st = fs::symlink_status(path, ec);
+  if (ec && ec != std::errc::no_such_file_or_directory) {
+    return make_error(path + ": cannot access: " + ec.message());
+  }
+  if (!fs::exists(st) || fs::is_regular_file(st) || fs::is_symlink(st)) return {};
+  return make_error(path + ": " + detail::not_regular_phrase(st.type()) +
+                    " (refusing to replace it)");
+}
+
+}  // namespace csef::formats
