@@ -5,7 +5,8 @@ add_library(csef_metadata
   src/attributes.cpp
   src/csef_file.cpp
   src/tsef_file.cpp
-  src/job_files.cpp)
+  src/job_files.cpp
+  src/file_check.cpp)
 add_library(csef::metadata ALIAS csef_metadata)
 set_target_properties(csef_metadata PROPERTIES EXPORT_NAME metadata OUTPUT_NAME csef_metadata)
 target_include_directories(csef_metadata PUBLIC

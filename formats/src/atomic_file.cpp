@@ -4,6 +4,8 @@
 // (threads or processes) from colliding.
 #include "atomic_file.hpp"
 
+#include "csef/formats/input_file.hpp"
+
 #include <fcntl.h>
 #include <unistd.h>
 
@@ -43,6 +45,8 @@ Result<AtomicFile> AtomicFile::prepare(const std::string& target) {
     return make_error(target + ": directory '" + dir.string() + "' does not exist");
   }
   if (fs::is_directory(p, ec)) return make_error(target + ": is a directory");
+  // rename() would replace a device node or a FIFO with a regular file (as root: /dev/null).
+  if (auto r = check_output_target(target); !r) return make_error(r.error());
   std::string name = ".";  // built with append: GCC 12 warns falsely on "." + string
   name.append(p.filename().string())
       .append(".tmp.")

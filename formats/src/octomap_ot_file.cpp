@@ -12,6 +12,7 @@
 #include <cerrno>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <sstream>
@@ -20,6 +21,7 @@
 
 #include "atomic_file.hpp"
 #include "csef/formats/octomap_io.hpp"
+#include "open_file.hpp"
 
 namespace csef::formats::detail {
 namespace {
@@ -171,21 +173,50 @@ class NodeWalker {
 
 }  // namespace
 
+std::string ot_checksum(const std::string& id, std::uint64_t size, double resolution,
+                        const char* data, std::size_t n) {
+  std::ostringstream head;
+  head.precision(17);
+  head << "csef-ot-1\n" << id << "\n" << size << "\n" << resolution << "\n";
+  const std::string h = std::move(head).str();
+  std::uint64_t x = 0xcbf29ce484222325ULL;
+  auto feed = [&x](const char* p, std::size_t len) {
+    for (std::size_t i = 0; i < len; ++i) {
+      x ^= static_cast<unsigned char>(p[i]);
+      x *= 0x100000001b3ULL;
+    }
+  };
+  feed(h.data(), h.size());
+  feed(data, n);
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(x));
+  return std::string("fnv1a64:") + hex;
+}
+
 Result<std::uint64_t> write_ot_file(const std::string& path, const octomap::AbstractOcTree& tree,
                                     const std::vector<std::string>& comments) {
   auto atomic = AtomicFile::prepare(path);
   if (!atomic) return make_error(atomic.error());
+  std::ostringstream data(std::ios::out | std::ios::binary);
+  tree.writeData(data);
+  if (!data) return make_error(path + ": cannot serialise the tree");
+  const std::string nodes = std::move(data).str();
   std::ostringstream s(std::ios::out | std::ios::binary);
-  // The same lines as AbstractOcTree::write (so every OctoMap tool reads it), plus ours.
+  // The same lines as AbstractOcTree::write (so every OctoMap tool reads it), plus ours; the
+  // checksum line covers id, size, res and the node stream (docs/octomap.md).
   s << kOtFirstLine
     << "\n# (feel free to add / change comments, but leave the first line as it is!)\n#\n";
   for (const std::string& c : comments) s << "# " << c << "\n";
+  s << "# " << kOtChecksumPrefix
+    << ot_checksum(tree.getTreeType(), tree.size(), tree.getResolution(), nodes.data(),
+                   nodes.size())
+    << "\n";
   s << "id " << tree.getTreeType() << "\n";
   s << "size " << tree.size() << "\n";
   s.precision(17);
   s << "res " << tree.getResolution() << "\n";
   s << "data\n";
-  tree.writeData(s);
+  s << nodes;
   if (!s) return make_error(path + ": cannot serialise the tree");
   const std::string bytes = std::move(s).str();
   if (auto r = write_all(atomic->temp_path(), bytes); !r) {
@@ -202,6 +233,8 @@ Result<OtFile> load_ot_file(const std::string& path) {
   if (ec) return make_error(path + ": cannot access: " + ec.message());
   if (st.type() == fs::file_type::directory)
     return make_error(path + ": is a directory, not a file");
+  if (st.type() != fs::file_type::regular)
+    return make_error(path + ": " + not_regular_phrase(st.type()));
 
   auto bytes = read_all(path);
   if (!bytes) return make_error(path + ": " + bytes.error());
@@ -270,6 +303,35 @@ Result<OtFile> load_ot_file(const std::string& path) {
   if (f.header.id.empty()) return make_error(path + ": the header has no tree type ('id' line)");
   if (!have_res) return make_error(path + ": the header has no resolution ('res' line)");
   return f;
+}
+
+Result<bool> verify_ot_checksum(const OtFile& file) {
+  bool verified = false;
+  // The checksum line: required in every tree csef wrote (an ErgoOcTree's node data is F_e,
+  // which a flipped bit changes silently), checked when present in any other.
+  for (const std::string& c : file.header.comments) {
+    if (c.rfind(kOtChecksumPrefix, 0) != 0) continue;
+    const std::string stored = c.substr(std::string(kOtChecksumPrefix).size());
+    const std::string computed =
+        ot_checksum(file.header.id, file.header.size, file.header.resolution,
+                    file.bytes.data() + file.data_offset, file.bytes.size() - file.data_offset);
+    if (stored != computed) {
+      return make_error(file.path + ": checksum mismatch (stored " + printable(stored) +
+                        ", header and node data give " + computed +
+                        "): the tree was modified or damaged after writing");
+    }
+    verified = true;
+  }
+  // A tree csef wrote says so in a comment ("csef: colour = ..."), so a damaged checksum line
+  // cannot pass for a tree from another tool.
+  bool from_csef = file.header.id == kErgoOcTreeType;
+  for (const std::string& c : file.header.comments)
+    from_csef = from_csef || c.rfind("csef", 0) == 0;
+  if (!verified && from_csef) {
+    return make_error(file.path + ": the header has no '" + std::string(kOtChecksumPrefix) +
+                      "' line (written by an older csef: re-bake it)");
+  }
+  return verified;
 }
 
 std::size_t ot_node_size(const std::string& tree_type) {

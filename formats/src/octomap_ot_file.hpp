@@ -23,6 +23,10 @@ namespace csef::formats::detail {
 inline constexpr const char* kOtFirstLine = "# Octomap OcTree file";
 /// First line of OctoMap's occupancy-only binary format (.bt).
 inline constexpr const char* kBtFirstLine = "# Octomap OcTree binary file";
+/// Header comment (after "# ") that carries the checksum of a tree written by csef:
+/// "csef_checksum fnv1a64:<16 hex digits>", FNV-1a 64 over "csef-ot-1\n<id>\n<size>\n<res
+/// with 17 significant digits>\n" followed by the node stream (docs/octomap.md).
+inline constexpr const char* kOtChecksumPrefix = "csef_checksum ";
 /// OctoMap's tree depth: keys of 16 bits, leaves at depth 16.
 inline constexpr int kOctreeDepth = 16;
 
@@ -54,6 +58,12 @@ struct OtFile {
 /// directory, cannot open/read, not an .ot file (or a .bt file), header without id/res/data,
 /// invalid resolution or size.
 Result<OtFile> load_ot_file(const std::string& path);
+
+/// Checks the csef_checksum header line: true when present and matching; false when absent
+/// (allowed for trees from other tools). Errors "<path>: <what>": a mismatch, or no line in
+/// a tree csef wrote (a csef::ErgoOcTree, or a header comment starting with "csef"). Call after
+/// scan_ot_nodes, so that a damaged stream is reported by what is wrong with it.
+Result<bool> verify_ot_checksum(const OtFile& file);
 
 /// Payload bytes per node of the tree types whose node stream can be checked: OcTree 4,
 /// ColorOcTree 7, csef::ErgoOcTree 8; 0 for any other type.

@@ -58,6 +58,7 @@ Result<FieldFile> read_ergo_octree(const std::string& path, float penalty,
     auto scan = detail::scan_ot_nodes(*file);
     if (!scan) return make_error(scan.error());
     if (scan->leaves == 0) return make_error(path + ": the tree is empty (no leaves)");
+    if (auto v = detail::verify_ot_checksum(*file); !v) return make_error(v.error());
 
     ensure_ergo_octree_registered();
     std::unique_ptr<octomap::AbstractOcTree> abstract(

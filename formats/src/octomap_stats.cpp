@@ -40,6 +40,9 @@ Result<OctreeStats> octree_stats(const std::string& path) {
     s.leaves = scan->leaves;
     s.nodes = scan->nodes;
     s.file_bytes = file->bytes.size();
+    auto verified = detail::verify_ot_checksum(*file);
+    if (!verified) return make_error(verified.error());
+    s.checksum_verified = verified.value();
     if (scan->has_ergo_range) {
       s.has_value_range = true;
       s.value_min = scan->ergo_min;

@@ -34,6 +34,7 @@ csef_add_test(octomap_tests
   SOURCES
     test_octomap.cpp
     test_octomap_errors.cpp
+    test_octomap_integrity.cpp
     test_octomap_support.cpp
     test_support.cpp
   LIBS csef::formats octomap octomath)

@@ -96,7 +96,9 @@ VerifyReport verify_csef(const fields::CsefDefinition& field, const runtime::Any
   }
   r.bound = default_value_bound(field, grid, max_abs);
   r.tolerance = options.tolerance >= 0.0 ? options.tolerance : r.bound;
-  r.passed = std::max(r.random_points.max_abs, r.cell_midpoints.max_abs) <= r.tolerance;
+  // A bound made infinite (or NaN) by absurd metadata would pass anything: never PASS then.
+  r.passed = std::isfinite(r.tolerance) &&
+             std::max(r.random_points.max_abs, r.cell_midpoints.max_abs) <= r.tolerance;
   return r;
 }
 

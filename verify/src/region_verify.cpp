@@ -123,7 +123,8 @@ Result<RegionVerifyReport> verify_assessor_field(const formats::FieldFile& file,
     ++r.nodes;
   }
   r.mean_abs = r.nodes ? sum / static_cast<double>(r.nodes) : 0.0;
-  r.passed = r.max_abs <= r.tolerance;
+  // A bound made infinite (or NaN) by absurd metadata would pass anything: never PASS then.
+  r.passed = std::isfinite(r.tolerance) && r.max_abs <= r.tolerance;
   return r;
 }
 

@@ -66,7 +66,7 @@ Result<TsefVerifyReport> verify_tsef(const formats::FieldFile& file, const TsefV
   // q* is stored as float32: 2^-24 relative on each angle moves the hand by ~1e-7 m.
   // Global: never above the brute force. Feasible: the value is f_e of a stored q* that
   // reaches p within the limits, so being below the brute force only means it stalled.
-  r.passed = r.max_above <= o.tolerance && r.max_qstar_mismatch <= o.tolerance && r.max_fk_error < 1e-5 &&
+  r.passed = std::isfinite(o.tolerance) && r.max_above <= o.tolerance && r.max_qstar_mismatch <= o.tolerance && r.max_fk_error < 1e-5 &&
              r.max_limit_excess <= 1e-6 && r.brute_missed * 10 <= r.voxels;
   return r;
 }

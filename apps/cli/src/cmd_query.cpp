@@ -29,7 +29,7 @@ int run_query(const Args& args, std::istream& in, std::ostream& out, std::ostrea
     return err << "csef query: --interpolation '" << mode << "' is not linear or hermite\n",
            kExitBadInput;
   const std::string path = p.vm["file"].as<std::string>();
-  Result<formats::FieldFile> file = formats::read_field(path);
+  Result<formats::FieldFile> file = load_field(path);
   if (!file) return err << "csef query: " << file.error() << "\n", kExitBadInput;
   Result<runtime::AnyGrid> grid = formats::to_runtime_grid(file.value());
   if (!grid) return err << "csef query: " << path << ": " << grid.error() << "\n", kExitBadInput;

@@ -42,7 +42,7 @@ int run_slice(const Args& args, std::ostream& out, std::ostream& err) {
   if (!pixels) return err << "csef slice: --pixels: " << pixels.error() << "\n", kExitBadInput;
 
   const std::string path = p.vm["file"].as<std::string>();
-  Result<formats::FieldFile> file = formats::read_field(path);
+  Result<formats::FieldFile> file = load_field(path);
   if (!file) return err << "csef slice: " << file.error() << "\n", kExitBadInput;
   Result<runtime::AnyGrid> grid = formats::to_runtime_grid(file.value());
   if (!grid) return err << "csef slice: " << path << ": " << grid.error() << "\n", kExitBadInput;

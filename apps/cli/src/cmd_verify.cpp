@@ -60,7 +60,7 @@ int run_verify(const Args& args, std::ostream& out, std::ostream& err) {
   }
 
   const std::string path = p.vm["file"].as<std::string>();
-  Result<formats::FieldFile> file = formats::read_field(path);
+  Result<formats::FieldFile> file = load_field(path);
   if (!file) return err << "csef verify: " << file.error() << "\n", kExitBadInput;
   if (file->kind == "tsef") {
     TsefVerifyOptions to;

@@ -1,12 +1,14 @@
 #include "command_line.hpp"
 
+#include "csef/formats/hdf5_io.hpp"
+#include "csef/metadata/file_check.hpp"
+
 namespace csef::cli {
 namespace po = boost::program_options;
 
-ParsedCommand parse_command(const std::string& name, const Args& args,
-                            po::options_description desc,
-                            const po::positional_options_description& pos,
-                            const std::string& usage, std::ostream& out, std::ostream& err) {
+ParsedCommand parse_command(const std::string& name, const Args& args, po::options_description desc,
+                            const po::positional_options_description& pos, const std::string& usage,
+                            std::ostream& out, std::ostream& err) {
   desc.add_options()("help,h", "show this help");
   ParsedCommand p;
   try {
@@ -23,6 +25,14 @@ ParsedCommand parse_command(const std::string& name, const Args& args,
   }
   p.ok = true;
   return p;
+}
+
+Result<formats::FieldFile> load_field(const std::string& path) {
+  Result<formats::FieldFile> file = formats::read_field(path);
+  if (!file) return file;
+  if (Result<void> ok = metadata::check_file(file.value()); !ok)
+    return make_error(path + ": " + ok.error());
+  return file;
 }
 
 }  // namespace csef::cli

@@ -8,6 +8,8 @@
 #include <boost/program_options.hpp>
 
 #include "csef/cli/commands.hpp"
+#include "csef/formats/field_file.hpp"
+#include "csef/runtime/result.hpp"
 
 namespace csef::cli {
 
@@ -23,5 +25,10 @@ ParsedCommand parse_command(const std::string& name, const Args& args,
                             boost::program_options::options_description desc,
                             const boost::program_options::positional_options_description& pos,
                             const std::string& usage, std::ostream& out, std::ostream& err);
+
+/// formats::read_field, then metadata::check_file: every command that reads a field file
+/// reads it through here, so a file whose metadata makes no sense is refused by all of them
+/// alike. Errors are "<path>: <what>".
+Result<formats::FieldFile> load_field(const std::string& path);
 
 }  // namespace csef::cli

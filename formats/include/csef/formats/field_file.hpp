@@ -20,7 +20,7 @@ namespace csef::formats {
 /// the definition checksum and is written in HDF5's 1.10 file format (checksummed metadata,
 /// fixed-length strings, Fletcher32 on every chunk); docs/formats.md, "Version policy".
 inline constexpr std::int64_t kSchemaVersion = 2;
-/// Oldest schema version read_field still reads (version 1: written by csef 0.1 before the
+/// Oldest schema version read_field still reads (version 1: written by csef before the
 /// definition checksum; its layers are checksummed, its metadata is not).
 inline constexpr std::int64_t kOldestSchemaVersion = 1;
 /// Value of the root attribute "csef_schema".

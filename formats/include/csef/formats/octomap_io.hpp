@@ -53,6 +53,11 @@ struct OctreeStats {
   bool has_value_range = false;
   float value_min = 0.0f;  ///< rad
   float value_max = 0.0f;  ///< rad
+  /// The header's csef_checksum line (over id, size, res and the node data) was present and
+  /// matched; a tree without one (from another tool) is read unchecked, but in a tree csef
+  /// wrote (an ErgoOcTree, or a "csef..." header comment) the line is required
+  /// (docs/octomap.md).
+  bool checksum_verified = false;
 };
 
 /// Writes tree (a), a csef::ErgoOcTree, atomically (temporary file in the same directory,

@@ -1,0 +1,120 @@
+// Files whose metadata makes no sense, trees and inputs that are not what they claim: every
+// command refuses them with one line (docs/hardening.md).
+#include <sys/stat.h>
+#include <catch2/catch.hpp>
+
+#include <string>
+
+#include "cli_harness.hpp"
+#include "csef/formats/hdf5_io.hpp"
+
+using csef::test::csef_run;
+
+namespace {
+
+const char* const kConfig = R"([field]
+kind = csef
+model = planar2
+[subject]
+name = t
+[task]
+name = t
+region = ball
+q_opt = pi/4, -pi/3
+epsilon = 0.5
+weights = 1, 1
+[grid]
+points = 21, 21
+)";
+
+void set_attr(csef::formats::FieldFile& f, const std::string& name,
+              csef::formats::AttributeValue v) {
+  for (auto& a : f.attributes)
+    if (a.name == name) a.value = std::move(v);
+}
+
+}  // namespace
+
+TEST_CASE("every reading command refuses a file whose metadata makes no sense",
+          "[cli][hardening]") {
+  const auto dir = csef::test::scratch_dir("hardening_metadata");
+  const std::string config = csef::test::write_text(dir / "c.ini", kConfig);
+  const std::string good = (dir / "good.h5").string();
+  REQUIRE(csef_run({"bake", config, "--out", good}).code == 0);
+  auto file = csef::formats::read_field(good);
+  REQUIRE(file.ok());
+  // Written through write_field, so every checksum is right: only the meaning is wrong.
+  csef::formats::FieldFile f = file.value();
+  std::string expected;
+  SECTION("a zero weight") {
+    set_attr(f, "weights", std::vector<double>{1.0, 0.0});
+    expected = "attribute 'weights' has 0; weights are finite and > 0";
+  }
+  SECTION("an unknown region") {
+    set_attr(f, "region", std::string("blob"));
+    expected = "attribute 'region' = 'blob' is not a known region";
+  }
+  SECTION("an unknown kind") {
+    f.kind = "other";
+    expected = "kind 'other' is not csef or tsef";
+  }
+  SECTION("a negative distance in an unsigned field") {
+    f.value.data[7] = -1.0f;
+    expected = "layer 'value' has -1 at index 7 in an unsigned field (distances are >= 0)";
+  }
+  const std::string bad = (dir / "bad.h5").string();
+  REQUIRE(csef::formats::write_field(bad, f).ok());
+  for (const char* cmd : {"inspect", "query", "slice", "verify"}) {
+    INFO(cmd);
+    std::vector<std::string> args{cmd, bad};
+    if (std::string(cmd) == "slice") args.insert(args.end(), {"--csv", (dir / "s.csv").string()});
+    const auto r = csef_run(args, "0.5,0.5\n");
+    CHECK(r.code != 0);
+    CHECK(r.err == std::string("csef ") + cmd + ": " + bad + ": " + expected + "\n");
+  }
+}
+
+TEST_CASE("csef inspect reads both OctoMap trees of a TSEF and checks their checksums",
+          "[cli][hardening][octomap]") {
+  const auto dir = csef::test::scratch_dir("hardening_octomap");
+  const std::string config = csef::test::write_text(dir / "t.ini", R"([field]
+kind = tsef
+model = upper_limb4
+[subject]
+name = t
+height = 1.75
+[task]
+name = t
+region = point
+q_opt = 0, 0, 0, pi/6
+weights = 1, 1, 1, 2
+p0 = 0, 0, 0
+[grid]
+spacing = 0.1
+[output]
+octomap = true
+)");
+  const std::string out = (dir / "t.h5").string();
+  const auto bake = csef_run({"bake", config, "--out", out, "--quiet"});
+  INFO(bake.err);
+  REQUIRE(bake.code == 0);
+  for (const std::string tree : {"t.ot", "t.color.ot"}) {
+    const std::string path = (dir / tree).string();
+    REQUIRE(std::filesystem::exists(path));
+    const auto r = csef_run({"inspect", path});
+    INFO(r.err);
+    CHECK(r.code == 0);
+    CHECK(r.out.find("checksum  verified\n") != std::string::npos);
+  }
+}
+
+TEST_CASE("non-regular inputs are refused by name", "[cli][hardening]") {
+  const auto dir = csef::test::scratch_dir("hardening_inputs");
+  const std::string fifo = (dir / "f.h5").string();
+  REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);
+  auto r = csef_run({"inspect", fifo});
+  CHECK(r.code != 0);
+  CHECK(r.err == "csef inspect: " + fifo + ": is a FIFO, not a regular file\n");
+  r = csef_run({"inspect", "/dev/zero"});
+  CHECK(r.err == "csef inspect: /dev/zero: is a device, not a regular file\n");
+}

@@ -1,0 +1,76 @@
+// Flipped bits in an OctoMap tree written by csef: every flip is a clean error or leaves the
+// field unchanged (the csef_checksum header line, docs/octomap.md), never a silently
+// different F_e or a crash.
+#include <sys/wait.h>
+#include <unistd.h>
+#include <catch2/catch.hpp>
+
+#include <string>
+#include <vector>
+
+#include "csef/formats/checksum.hpp"
+#include "csef/formats/octomap_io.hpp"
+#include "test_octomap_support.hpp"
+#include "test_support.hpp"
+
+using namespace csef::formats;
+
+namespace {
+
+// 0 clean error, 1 identical, 2 different, 3 malformed message; a signal is a crash.
+int classify(const std::string& path, const std::string& reference, bool ergo) {
+  if (ergo) {
+    const auto r = read_ergo_octree(path, 5.0f);
+    if (!r.ok()) return r.error().rfind(path + ": ", 0) == 0 ? 0 : 3;
+    return layer_checksum(r->value.data) + layer_checksum(r->extra_layers[0].data) == reference ? 1
+                                                                                                : 2;
+  }
+  const auto s = octree_stats(path);
+  if (!s.ok()) return s.error().rfind(path + ": ", 0) == 0 ? 0 : 3;
+  return s->checksum_verified ? 1 : 2;
+}
+
+}  // namespace
+
+TEST_CASE("a bit flip anywhere in an ErgoOcTree or ColorOcTree is detected or harmless",
+          "[octomap][integrity][bitflip]") {
+  test::TempDir dir;
+  test::TsefGrid g;
+  g.k0 = {-2, -2, -2};
+  g.n = {4, 4, 3};
+  const FieldFile tsef = test::sample_tsef(g);
+  const bool ergo = GENERATE(true, false);
+  const std::string good = dir.file(ergo ? "t.ot" : "t.color.ot");
+  REQUIRE((ergo ? write_ergo_octree(good, tsef) : write_color_octree(good, tsef)).ok());
+  std::string reference;
+  if (ergo) {
+    const auto r = read_ergo_octree(good, 5.0f);
+    REQUIRE(r.ok());
+    reference = layer_checksum(r->value.data) + layer_checksum(r->extra_layers[0].data);
+  }
+  const std::string bytes = test::read_bytes(good);
+  const std::string path = dir.file(ergo ? "flipped.ot" : "flipped.color.ot");
+  int counts[4] = {0, 0, 0, 0};
+  int crashes = 0;
+  // One child per case: the files are small and a crash must not end the test binary.
+  for (std::size_t offset = 0; offset < bytes.size(); ++offset) {
+    std::string damaged = bytes;
+    damaged[offset] = static_cast<char>(damaged[offset] ^ (1 << (offset % 8)));
+    test::write_bytes(path, damaged);
+    const pid_t pid = ::fork();
+    REQUIRE(pid >= 0);
+    if (pid == 0) ::_exit(classify(path, reference, ergo));
+    int status = 0;
+    REQUIRE(::waitpid(pid, &status, 0) == pid);
+    if (!WIFEXITED(status)) {
+      ++crashes;
+      continue;
+    }
+    ++counts[WEXITSTATUS(status) & 3];
+  }
+  INFO((ergo ? "ErgoOcTree" : "ColorOcTree") << ", " << bytes.size() << " bytes: clean errors "
+                                             << counts[0] << ", unchanged " << counts[1]);
+  CHECK(crashes == 0);
+  CHECK(counts[2] == 0);  // a different tree without an error
+  CHECK(counts[3] == 0);  // an error that does not name the file
+}
