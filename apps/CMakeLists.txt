@@ -2,6 +2,7 @@
 # tests reach everything the tool does).
 add_library(csef_cli STATIC
   cli/src/parse.cpp
+  cli/src/text_file.cpp
   cli/src/bake_config.cpp
   cli/src/command_line.cpp
   cli/src/cmd_bake.cpp

@@ -118,3 +118,67 @@ TEST_CASE("non-regular inputs are refused by name", "[cli][hardening]") {
   r = csef_run({"inspect", "/dev/zero"});
   CHECK(r.err == "csef inspect: /dev/zero: is a device, not a regular file\n");
 }
+
+TEST_CASE("configs that are not regular files, too big or with huge lines get one short line",
+          "[cli][hardening][config]") {
+  const auto dir = csef::test::scratch_dir("hardening_configs");
+  const std::string out = (dir / "o.h5").string();
+  SECTION("a directory") {
+    const auto r = csef_run({"bake", dir.string(), "--out", out});
+    CHECK(r.err == "csef bake: " + dir.string() + ": is a directory, not a regular file\n");
+  }
+  SECTION("a FIFO") {
+    const std::string fifo = (dir / "c.ini").string();
+    REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);
+    const auto r = csef_run({"bake", fifo, "--out", out});
+    CHECK(r.err == "csef bake: " + fifo + ": is a FIFO, not a regular file\n");
+  }
+  SECTION("/dev/zero") {
+    const auto r = csef_run({"bake", "/dev/zero", "--out", out});
+    CHECK(r.err == "csef bake: /dev/zero: is a device, not a regular file\n");
+  }
+  SECTION("a huge line") {
+    const std::string path =
+        csef::test::write_text(dir / "c.ini", "[field]\nkind = " + std::string(100000, 'x') + "\n");
+    const auto r = csef_run({"bake", path, "--out", out});
+    CHECK(r.err ==
+          "csef bake: " + path + " line 2: 100007 characters; config lines are at most 4096\n");
+  }
+  SECTION("a long bad value is not echoed whole") {
+    const std::string path =
+        csef::test::write_text(dir / "c.ini", std::string(kConfig) + "[assessor]\n" +
+                                                  "wrist = " + std::string(3000, '7') + "\n");
+    const auto r = csef_run({"bake", path, "--out", out});
+    CHECK(r.code != 0);
+    CHECK(r.err.size() < 400);
+    CHECK(csef::test::line_count(r.err) == 1);
+  }
+  SECTION("a file too big") {
+    std::string text = "[field]\n";
+    while (text.size() <= (1u << 20)) text += "# " + std::string(1000, 'c') + "\n";
+    const std::string path = csef::test::write_text(dir / "c.ini", text);
+    const auto r = csef_run({"bake", path, "--out", out});
+    CHECK(r.err ==
+          "csef bake: " + path + ": more than 1048576 bytes; a config file is at most 1048576\n");
+  }
+  CHECK_FALSE(std::filesystem::exists(out));
+}
+
+TEST_CASE("bake refuses a FIFO or device --out and query refuses --points DIR",
+          "[cli][hardening]") {
+  const auto dir = csef::test::scratch_dir("hardening_outputs");
+  const std::string config = csef::test::write_text(dir / "c.ini", kConfig);
+  const std::string fifo = (dir / "out.h5").string();
+  REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);
+  auto r = csef_run({"bake", config, "--out", fifo, "--quiet"});
+  CHECK(r.code != 0);
+  CHECK(r.err.find(fifo + ": is a FIFO, not a regular file (refusing to replace it)\n") !=
+        std::string::npos);
+  CHECK(std::filesystem::is_fifo(fifo));
+  const std::string good = (dir / "good.h5").string();
+  REQUIRE(csef_run({"bake", config, "--out", good, "--quiet"}).code == 0);
+  r = csef_run({"query", good, "--points", dir.string()});
+  CHECK(r.code != 0);
+  CHECK(r.err == "csef query: " + dir.string() + ": is a directory, not a regular file\n");
+  CHECK(r.out.empty());
+}

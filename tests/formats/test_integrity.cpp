@@ -300,3 +300,22 @@ TEST_CASE("a write that fails on a full disk returns its error and the process e
   CHECK(WEXITSTATUS(status) == 0);
   CHECK(dir.entries().empty());
 }
+
+TEST_CASE("temporaries of dead writers are removed by the next write; live ones stay",
+          "[formats][integrity][atomic]") {
+  TempDir dir;
+  const std::string path = dir.file("field.h5");
+  // A pid that is certainly dead: a child that has exited and been reaped.
+  const pid_t dead = ::fork();
+  REQUIRE(dead >= 0);
+  if (dead == 0) ::_exit(0);
+  REQUIRE(::waitpid(dead, nullptr, 0) == dead);
+  const std::string stale = dir.file(".field.h5.tmp." + std::to_string(dead) + ".0");
+  const std::string live = dir.file(".field.h5.tmp." + std::to_string(::getppid()) + ".3");
+  const std::string other = dir.file(".other.h5.tmp." + std::to_string(dead) + ".0");
+  for (const std::string& p : {stale, live, other}) spit(p, "partial");
+  REQUIRE(write_field(path, metadata_field()).ok());
+  CHECK(dir.entries() ==
+        std::vector<std::string>{".field.h5.tmp." + std::to_string(::getppid()) + ".3",
+                                 ".other.h5.tmp." + std::to_string(dead) + ".0", "field.h5"});
+}

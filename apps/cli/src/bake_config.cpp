@@ -8,6 +8,7 @@
 #include <boost/program_options.hpp>
 
 #include "csef/cli/parse.hpp"
+#include "csef/cli/text_file.hpp"
 
 namespace csef::cli {
 namespace po = boost::program_options;
@@ -42,7 +43,8 @@ class Reader {
   const std::string& raw(const std::string& key) const { return values_.at(key); }
 
   Error bad(const std::string& key, const std::string& why) const {
-    return make_error(path_ + ": " + key + " = '" + std::string(trim(raw(key))) + "': " + why);
+    return make_error(path_ + ": " + key + " = " + quote_for_error(std::string(trim(raw(key)))) +
+                      ": " + why);
   }
   Error missing(const std::string& key, const std::string& why) const {
     return make_error(path_ + ": missing " + key + " (" + why + ")");
@@ -166,13 +168,11 @@ std::optional<Error> read_tsef(const Reader& r, BakeConfig& c) {
 }  // namespace
 
 Result<BakeConfig> load_bake_config(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) return make_error(path + ": cannot open config file");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
+  Result<std::string> content = read_config_text(path);
+  if (!content) return make_error(content.error());
   BakeConfig c;
   c.path = path;
-  c.text = buffer.str();
+  c.text = std::move(content.value());
 
   po::options_description desc;
   for (const char* key : kKeys) desc.add_options()(key, po::value<std::string>());

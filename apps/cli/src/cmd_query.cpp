@@ -7,6 +7,7 @@
 #include "command_line.hpp"
 #include "csef/cli/parse.hpp"
 #include "csef/formats/hdf5_io.hpp"
+#include "csef/formats/input_file.hpp"
 
 namespace csef::cli {
 namespace po = boost::program_options;
@@ -42,6 +43,9 @@ int run_query(const Args& args, std::istream& in, std::ostream& out, std::ostrea
   std::string source = "stdin";
   if (p.vm.count("points")) {
     source = p.vm["points"].as<std::string>();
+    // A directory opens as an empty stream (exit 0, no output), a FIFO blocks: refuse both.
+    if (Result<void> ok = formats::check_regular_file(source); !ok)
+      return err << "csef query: " << ok.error() << "\n", kExitBadInput;
     points_file.open(source);
     if (!points_file) return err << "csef query: " << source << ": cannot open\n", kExitBadInput;
   }

@@ -11,6 +11,7 @@
 
 #include <boost/program_options.hpp>
 
+#include "csef/cli/text_file.hpp"
 #include "csef/cli/parse.hpp"
 
 namespace csef::cli {
@@ -60,8 +61,9 @@ std::string mismatch(const BakeConfig& a, const BakeConfig& b) {
 }  // namespace
 
 Result<ExperimentConfig> load_experiment_config(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) return make_error(path + ": cannot open config file");
+  Result<std::string> text = read_config_text(path);
+  if (!text) return make_error(text.error());
+  std::istringstream in(text.value());
   ExperimentConfig c;
   c.path = path;
   std::vector<std::pair<std::string, std::string>> entries;

@@ -1,5 +1,7 @@
 #include "csef/cli/parse.hpp"
 
+#include "csef/cli/text_file.hpp"
+
 #include <algorithm>
 #include <cctype>
 #include <charconv>
@@ -9,7 +11,8 @@
 namespace csef::cli {
 namespace {
 
-std::string quoted(std::string_view t) { return "'" + std::string(t) + "'"; }
+// Cut to a short prefix: an error must never echo a huge input line.
+std::string quoted(std::string_view t) { return quote_for_error(std::string(t)); }
 
 // Strict std::from_chars on the whole of `t`.
 bool whole_double(std::string_view t, double& out) {

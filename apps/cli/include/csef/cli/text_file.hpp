@@ -1,0 +1,27 @@
+// Reading a config file whole, with the limits that keep a wrong path from hanging or
+// exhausting the tool: a FIFO, a device (/dev/zero) or a huge file is refused by name.
+#pragma once
+
+#include <cstddef>
+#include <string>
+
+#include "csef/runtime/result.hpp"
+
+namespace csef::cli {
+
+/// Largest config file read (bytes): configs are a few hundred lines.
+inline constexpr std::size_t kMaxConfigBytes = 1 << 20;
+/// Longest config line (characters).
+inline constexpr std::size_t kMaxConfigLine = 4096;
+
+/// The whole text of the config file `path`. Errors, one line each: "<path>: no such file",
+/// "<path>: is a FIFO, not a regular file" (directory, device, socket alike), "<path>:
+/// cannot open config file", "<path>: N bytes; a config file is at most 1048576", "<path>
+/// line L: N characters; config lines are at most 4096".
+Result<std::string> read_config_text(const std::string& path);
+
+/// `text` between single quotes, cut to its first 64 characters plus "... (N characters)"
+/// when longer, so that an error never echoes a huge input.
+std::string quote_for_error(const std::string& text);
+
+}  // namespace csef::cli
