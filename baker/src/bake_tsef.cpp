@@ -25,8 +25,12 @@ Result<GridSpec> tsef_grid(const fields::TsefDefinition& def, double spacing) {
     const double k0 = std::floor(lo[i] / h - 0.5), k1 = std::ceil(hi[i] / h - 0.5);
     a[i] = (k0 + 0.5) * h;
     b[i] = (k1 + 0.5) * h;
-    if (k1 - k0 + 1 > 65535)
-      return make_error("spacing: " + std::to_string(h) + " m is too fine for the reach box");
+    // Written as !(n <= max) so that a reach box at 1e308 m (inf - inf = NaN) is refused too,
+    // instead of reaching the int cast (it used to report "point count -2147483648").
+    if (!std::isfinite(a[i]) || !std::isfinite(b[i]) || !(k1 - k0 + 1 <= 65535))
+      return make_error("spacing: " + std::to_string(h) + " m gives more than 65535 voxels along "
+                        "axis " + std::to_string(i + 1) + " of the reach box [" +
+                        std::to_string(lo[i]) + ", " + std::to_string(hi[i]) + "] m");
     counts.push_back(static_cast<int>(k1 - k0 + 1));
   }
   return make_grid(a, b, counts);

@@ -91,7 +91,7 @@ TEST_CASE("bad arguments: one line naming the culprit, non-zero exit") {
       {{"bake", good, "--bogus"}, "csef bake: unrecognised option '--bogus'"},
       {{"bake", good, "--threads", "zero"}, "csef bake: --threads: 'zero' is not a whole number"},
       {{"bake", good, "--max-memory", "lots"}, "csef bake: --max-memory: 'lots' is not a byte count"},
-      {{"bake", (dir / "missing.ini").string()}, "cannot open config file"},
+      {{"bake", (dir / "missing.ini").string()}, "missing.ini: no such file"},
       {{"bake", good, "--out", (dir / "x.h5").string(), "--max-memory", "1K", "-q"},
        "max_memory allows 1.0 KiB"},
       {{"bake", good, "--out", "/nonexistent-dir/x.h5", "-q"}, "/nonexistent-dir"},

@@ -79,5 +79,5 @@ TEST_CASE("config: every bad input names the key and the value") {
 
 TEST_CASE("config: a missing file is one line") {
   auto c = cli::load_bake_config("/nonexistent/dir/c.ini");
-  CHECK(c.error() == "/nonexistent/dir/c.ini: cannot open config file");
+  CHECK(c.error() == "/nonexistent/dir/c.ini: no such file");
 }

@@ -182,3 +182,46 @@ TEST_CASE("bake refuses a FIFO or device --out and query refuses --points DIR",
   CHECK(r.err == "csef query: " + dir.string() + ": is a directory, not a regular file\n");
   CHECK(r.out.empty());
 }
+
+TEST_CASE("config keys that do nothing, absurd magnitudes and overflowing counts are errors",
+          "[cli][hardening][config]") {
+  const auto dir = csef::test::scratch_dir("hardening_keys");
+  const std::string out = (dir / "o.h5").string();
+  auto bake = [&](const std::string& text) {
+    const std::string path = csef::test::write_text(dir / "c.ini", text);
+    const auto r = csef_run({"bake", path, "--out", out, "--quiet"});
+    CHECK(r.code != 0);
+    CHECK(csef::test::line_count(r.err) == 1);
+    return r.err.substr(r.err.find(": ", r.err.find(".ini")) + 2);
+  };
+  const std::string planar = kConfig;
+  CHECK(bake(planar + "[subject]\nheight = 1.8\n")
+            .find("subject.height = '1.8': only used with a "
+                  "model sized by the subject") == 0);
+  const std::string point = R"([field]
+kind = csef
+model = planar2
+[task]
+region = point
+q_opt = 0, 0
+epsilon = 0.5
+)";
+  CHECK(bake(point) == "task.epsilon = '0.5': only used with task.region = ball\n");
+  const std::string limb = R"([field]
+kind = tsef
+model = upper_limb4
+[subject]
+height = 1e308
+[task]
+region = point
+q_opt = 0, 0, 0, pi/6
+)";
+  CHECK(bake(limb) == "subject.height = '1e308': must be in [0.5, 2.5] m\n");
+  std::string far = limb;
+  far.replace(far.find("1e308"), 5, "1.75");
+  CHECK(bake(far + "p0 = 1e308, 0, 0\n") ==
+        "task.p0 = '1e308, 0, 0': coordinates must be in [-100, 100] m\n");
+  CHECK(bake(far + "[grid]\nspacing = 1e-9\n") ==
+        "grid.spacing = '1e-9': must be in [0.0001, 1] m\n");
+  CHECK_FALSE(std::filesystem::exists(out));
+}

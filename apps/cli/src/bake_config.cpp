@@ -1,6 +1,7 @@
 #include "csef/cli/bake_config.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -16,6 +17,12 @@ namespace po = boost::program_options;
 namespace {
 
 bool rula_model(const fields::ModelEntry& e) { return e.rula; }
+
+std::string short_real(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
 bool sided_model(const fields::ModelEntry& e) { return e.has_sides; }
 
 // Every key a bake config may hold, as "section.key". Unknown keys are errors, so a typo
@@ -149,6 +156,7 @@ std::optional<Error> read_tsef(const Reader& r, BakeConfig& c) {
   };
   read(r, "grid.spacing", c.spacing, positive, err);
   if (err) return err;
+  if (!(c.spacing >= 1e-4 && c.spacing <= 1.0)) return r.bad("grid.spacing", "must be in [0.0001, 1] m");
   c.p0.assign(task_dim, 0.0);
   if (r.has("task.p0")) {
     Result<std::vector<double>> p = parse_real_list(r.raw("task.p0"));
@@ -156,6 +164,8 @@ std::optional<Error> read_tsef(const Reader& r, BakeConfig& c) {
     if (p->size() != task_dim)
       return r.bad("task.p0", std::to_string(p->size()) + " coordinates, the task space of " +
                                   c.model + " has " + std::to_string(task_dim));
+    for (double x : *p)
+      if (!(std::fabs(x) <= 100.0)) return r.bad("task.p0", "coordinates must be in [-100, 100] m");
     c.p0 = *p;
   }
   c.octomap = task_dim == 3;
@@ -208,15 +218,28 @@ Result<BakeConfig> load_bake_config(const std::string& path) {
 
   // Subject.
   read(r, "subject.name", c.subject.name, word, err);
-  auto positive = [](const std::string& s) -> Result<double> {
-    Result<double> v = parse_real(s);
-    if (v && !(v.value() > 0.0)) return make_error("must be positive");
-    return v;
+  // Human dimensions: a range wide enough for any adult or child, narrow enough to catch a
+  // unit slip (cm for m) or an absurd value (1e308) before it reaches the kinematics.
+  auto metres = [](double lo, double hi) {
+    return [lo, hi](const std::string& s) -> Result<double> {
+      Result<double> v = parse_real(s);
+      if (v && !(v.value() >= lo && v.value() <= hi))
+        return make_error("must be in [" + short_real(lo) + ", " + short_real(hi) + "] m");
+      return v;
+    };
   };
-  read(r, "subject.height", c.subject.height, positive, err) &&
-      read(r, "subject.upper_arm", c.subject.upper_arm, positive, err) &&
-      read(r, "subject.forearm", c.subject.forearm, positive, err);
+  read(r, "subject.height", c.subject.height, metres(0.5, 2.5), err) &&
+      read(r, "subject.upper_arm", c.subject.upper_arm, metres(0.05, 1.0), err) &&
+      read(r, "subject.forearm", c.subject.forearm, metres(0.05, 1.0), err);
   if (err) return *err;
+  if (!model->sized_by_subject)
+    for (const char* key : {"subject.height", "subject.upper_arm", "subject.forearm"})
+      if (r.has(key))
+        return r.bad(key, "only used with a model sized by the subject (" +
+                              fields::model_names([](const fields::ModelEntry& e) {
+                                return e.sized_by_subject;
+                              }) +
+                              ")");
   c.arms = {fields::Side::Right};
   if (r.has("subject.arm")) {
     const std::string arm(trim(r.raw("subject.arm")));
@@ -284,9 +307,18 @@ Result<BakeConfig> load_bake_config(const std::string& path) {
   };
   read(r, "task.epsilon", c.csef.region.epsilon, non_negative, err);
   if (err) return *err;
+  if (c.csef.region.epsilon > 100.0) return r.bad("task.epsilon", "must be in [0, 100] rad");
+  for (int i = 0; i < c.csef.weights.size(); ++i)
+    if (c.csef.weights[i] > 1e3) return r.bad("task.weights", "weights must be in (0, 1000]");
   for (int i = 0; i < c.csef.weights.size(); ++i)
     if (!(c.csef.weights[i] > 0.0)) return r.bad("task.weights", "weights must be positive");
   const fields::RegionKind kind = c.csef.region.kind;
+  // Keys of another region do nothing: an error, so a config never says what it does not do.
+  if (r.has("task.epsilon") && kind != fields::RegionKind::Ball)
+    return r.bad("task.epsilon", "only used with task.region = ball");
+  for (const char* key : {"task.box_lower", "task.box_upper"})
+    if (r.has(key) && kind != fields::RegionKind::Box)
+      return r.bad(key, "only used with task.region = box");
   if (kind == fields::RegionKind::Box) {
     if (!r.has("task.box_lower") || !r.has("task.box_upper"))
       return r.missing("task.box_lower/task.box_upper", "a box region needs both corners");
