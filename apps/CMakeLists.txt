@@ -6,6 +6,7 @@ add_library(csef_cli STATIC
   cli/src/bake_config.cpp
   cli/src/command_line.cpp
   cli/src/cmd_bake.cpp
+  cli/src/product_files.cpp
   cli/src/cmd_inspect.cpp
   cli/src/cmd_query.cpp
   cli/src/cmd_verify.cpp

@@ -62,6 +62,24 @@ void remove_stale_temporaries(const fs::path& dir, const std::string& name) {
 
 }  // namespace
 
+}  // namespace csef::formats::detail
+
+namespace csef::formats {
+
+void remove_stale_temporaries(const std::string& target) noexcept {
+  try {
+    const std::filesystem::path p(target);
+    if (p.filename().empty()) return;
+    detail::remove_stale_temporaries(
+        p.has_parent_path() ? p.parent_path() : std::filesystem::path("."), p.filename().string());
+  } catch (...) {  // best effort: a listing that fails leaves the files
+  }
+}
+
+}  // namespace csef::formats
+
+namespace csef::formats::detail {
+
 Result<AtomicFile> AtomicFile::prepare(const std::string& target) {
   const fs::path p(target);
   if (p.filename().empty()) return make_error(target + ": not a file name");

@@ -1,3 +1,4 @@
 csef_add_test(cli_tests SOURCES test_parse.cpp test_config.cpp test_commands.cpp test_assessor.cpp test_tsef_cli.cpp LIBS csef_cli)
 csef_add_test(plan_cli_tests SOURCES test_plan_cli.cpp LIBS csef_cli)
 csef_add_test(hardening_cli_tests SOURCES test_hardening.cpp LIBS csef_cli)
+target_include_directories(hardening_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/apps/cli/src)

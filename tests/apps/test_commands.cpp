@@ -125,7 +125,7 @@ TEST_CASE("query: bad point lines are named by line number") {
   CHECK(r.err == "csef query: stdin line 1: 'zero' is not a number\n");
   r = csef_run({"query", file, "--points", (dir / "none.csv").string()});
   CHECK(r.code == 2);
-  CHECK(r.err.find("none.csv: cannot open") != std::string::npos);
+  CHECK(r.err.find("none.csv: no such file") != std::string::npos);
 }
 
 TEST_CASE("--help everywhere") {

@@ -3,10 +3,13 @@
 #include <sys/stat.h>
 #include <catch2/catch.hpp>
 
+#include <fstream>
+#include <iterator>
 #include <string>
 
 #include "cli_harness.hpp"
 #include "csef/formats/hdf5_io.hpp"
+#include "product_files.hpp"
 
 using csef::test::csef_run;
 
@@ -224,4 +227,86 @@ q_opt = 0, 0, 0, pi/6
   CHECK(bake(far + "[grid]\nspacing = 1e-9\n") ==
         "grid.spacing = '1e-9': must be in [0.0001, 1] m\n");
   CHECK_FALSE(std::filesystem::exists(out));
+}
+
+TEST_CASE("a multi-file product is renamed into place all together or not at all",
+          "[cli][hardening][product]") {
+  const auto dir = csef::test::scratch_dir("hardening_product");
+  const std::string a = (dir / "p.h5").string(), b = (dir / "p.ot").string();
+  csef::test::write_text(a, "old a");
+  csef::test::write_text(b, "old b");
+  auto slurp = [](const std::string& p) {
+    std::ifstream in(p);
+    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  };
+  SECTION("the second rename fails: the first target gets its old file back") {
+    csef::cli::ProductFiles files;
+    const auto sa = files.stage(a), sb = files.stage(b);
+    REQUIRE(sa.ok());
+    REQUIRE(sb.ok());
+    csef::test::write_text(sa.value(), "new a");
+    csef::test::write_text(sb.value(), "new b");
+    // The second target turns into a non-empty directory after staging: rename() fails.
+    std::filesystem::remove(b);
+    std::filesystem::create_directories(dir / "p.ot" / "x");
+    const auto r = files.commit();
+    REQUIRE_FALSE(r.ok());
+    CHECK(r.error().rfind(b + ": cannot ", 0) == 0);
+    CHECK(slurp(a) == "old a");
+  }
+  SECTION("a failed write before the commit leaves the old files and no staging file") {
+    {
+      csef::cli::ProductFiles files;
+      const auto sa = files.stage(a);
+      REQUIRE(sa.ok());
+      csef::test::write_text(sa.value(), "new a");
+    }  // destroyed without commit, as on a failed write of the next file
+    CHECK(slurp(a) == "old a");
+    CHECK(slurp(b) == "old b");
+  }
+  SECTION("success replaces both and leaves nothing else") {
+    csef::cli::ProductFiles files;
+    const auto sa = files.stage(a), sb = files.stage(b);
+    csef::test::write_text(sa.value(), "new a");
+    csef::test::write_text(sb.value(), "new b");
+    REQUIRE(files.commit().ok());
+    CHECK(slurp(a) == "new a");
+    CHECK(slurp(b) == "new b");
+  }
+  std::vector<std::string> names;
+  for (const auto& e : std::filesystem::directory_iterator(dir))
+    names.push_back(e.path().filename().string());
+  for (const std::string& n : names) CHECK(n.rfind(".p.", 0) != 0);  // no temporaries left
+}
+
+TEST_CASE("a TSEF bake whose tree cannot be written leaves the old product whole",
+          "[cli][hardening][product]") {
+  const auto dir = csef::test::scratch_dir("hardening_tsef_product");
+  const std::string config = csef::test::write_text(dir / "t.ini", R"([field]
+kind = tsef
+model = upper_limb4
+[subject]
+name = t
+height = 1.75
+[task]
+name = t
+region = point
+q_opt = 0, 0, 0, pi/6
+weights = 1, 1, 1, 2
+[grid]
+spacing = 0.1
+[output]
+octomap = true
+)");
+  const std::string h5 = (dir / "t.h5").string();
+  csef::test::write_text(h5, "old");
+  std::filesystem::create_directories(dir / "t.color.ot");  // the last file cannot be written
+  const auto r = csef_run({"bake", config, "--out", h5, "--quiet"});
+  CHECK(r.code != 0);
+  CHECK(r.err == "csef bake: " + (dir / "t.color.ot").string() + ": is a directory\n");
+  std::ifstream in(h5);
+  CHECK(std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()) == "old");
+  CHECK_FALSE(std::filesystem::exists(dir / "t.ot"));
+  for (const auto& e : std::filesystem::directory_iterator(dir))
+    CHECK(e.path().filename().string().find(".tmp.") == std::string::npos);
 }

@@ -4,6 +4,7 @@
 #include <ostream>
 
 #include "command_line.hpp"
+#include "product_files.hpp"
 #include "csef/baker/bake_csef.hpp"
 #include "csef/cli/bake_config.hpp"
 #include "csef/cli/parse.hpp"
@@ -37,18 +38,30 @@ int bake_tsef_files(const BakeConfig& config, const std::string& path,
   t.max_memory = options.max_memory;
   Result<std::vector<metadata::TsefProduct>> products = metadata::tsef_job_files(config, path, t);
   if (!products) return err << "csef bake: " << products.error() << "\n", kExitBadInput;
+  // All files of all arms staged first, then renamed together (product_files.hpp).
+  ProductFiles files;
+  auto fail = [&](const std::string& e) {
+    return err << "csef bake: " << files.in_target_terms(e) << "\n", kExitBadInput;
+  };
   for (const metadata::TsefProduct& p : products.value()) {
-    if (Result<void> w = formats::write_field(p.path, p.file); !w)
-      return err << "csef bake: " << w.error() << "\n", kExitBadInput;
-    std::string trees;
+    Result<std::string> h5 = files.stage(p.path);
+    if (!h5) return fail(h5.error());
+    if (Result<void> w = formats::write_field(h5.value(), p.file); !w) return fail(w.error());
     if (config.octomap) {
       const std::string ergo = with_suffix(p.path, ".ot"), color = with_suffix(p.path, ".color.ot");
-      if (Result<void> w = formats::write_ergo_octree(ergo, p.file); !w)
-        return err << "csef bake: " << w.error() << "\n", kExitBadInput;
-      if (Result<void> w = formats::write_color_octree(color, p.file); !w)
-        return err << "csef bake: " << w.error() << "\n", kExitBadInput;
-      trees = ", " + ergo + ", " + color;
+      Result<std::string> e = files.stage(ergo);
+      if (!e) return fail(e.error());
+      if (Result<void> w = formats::write_ergo_octree(e.value(), p.file); !w) return fail(w.error());
+      Result<std::string> c = files.stage(color);
+      if (!c) return fail(c.error());
+      if (Result<void> w = formats::write_color_octree(c.value(), p.file); !w) return fail(w.error());
     }
+  }
+  if (Result<void> w = files.commit(); !w) return fail(w.error());
+  for (const metadata::TsefProduct& p : products.value()) {
+    std::string trees;
+    if (config.octomap)
+      trees = ", " + with_suffix(p.path, ".ot") + ", " + with_suffix(p.path, ".color.ot");
     const baker::TsefBakeStats& s = p.stats;
     double h3 = 1.0;
     for (const auto& a : p.file.axes) h3 *= a.axis.spacing();
@@ -107,11 +120,18 @@ int run_bake(const Args& args, std::ostream& out, std::ostream& err) {
   Result<std::vector<metadata::BakeProduct>> products =
       metadata::csef_job_files(config.value(), path, options);
   if (!products) return err << "csef bake: " << products.error() << "\n", kExitBadInput;
-  // Every product is baked before the first is written, so a failed bake writes nothing;
-  // each write is atomic on its own.
+  // Every product is baked before the first is written, and all are staged before any is
+  // renamed into place, so a failed bake leaves the old product whole (product_files.hpp).
+  ProductFiles files;
   for (metadata::BakeProduct& product : products.value()) {
-    if (Result<void> w = formats::write_field(product.path, product.file); !w)
-      return err << "csef bake: " << w.error() << "\n", kExitBadInput;
+    Result<std::string> staged = files.stage(product.path);
+    if (!staged) return err << "csef bake: " << staged.error() << "\n", kExitBadInput;
+    if (Result<void> w = formats::write_field(staged.value(), product.file); !w)
+      return err << "csef bake: " << files.in_target_terms(w.error()) << "\n", kExitBadInput;
+  }
+  if (Result<void> w = files.commit(); !w)
+    return err << "csef bake: " << w.error() << "\n", kExitBadInput;
+  for (metadata::BakeProduct& product : products.value()) {
     const baker::BakeStats& stats = product.stats;
     out << "baked " << product.file.kind << " " << config->model
         << side_label(config.value(), product.side)
