@@ -36,6 +36,7 @@ cmake_dependent_option(CSEF_BUILD_EXAMPLES "Build examples/ (and run them as tes
                        "CSEF_BUILD_BAKER;CSEF_BUILD_FORMATS" OFF)
 option(CSEF_WERROR "Treat warnings as errors" OFF)
 set(CSEF_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined")
+option(CSEF_BUILD_FUZZ "Build the libFuzzer targets in fuzz/ (clang only; docs/hardening.md)" OFF)
 
 include(cmake/csef_warnings.cmake)
 
@@ -80,6 +81,15 @@ if(CSEF_SANITIZE)
   add_link_options(-fsanitize=${CSEF_SANITIZE})
 endif()
 
+if(CSEF_BUILD_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "CSEF_BUILD_FUZZ needs clang (-DCMAKE_CXX_COMPILER=clang++): libFuzzer")
+  endif()
+  # Coverage instrumentation for every library the targets reach; the targets link the fuzzer.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 add_subdirectory(runtime)
 if(CSEF_BUILD_FIELDS)
   add_subdirectory(fields)
@@ -110,6 +120,9 @@ if(CSEF_BUILD_TESTS)
 endif()
 if(CSEF_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(CSEF_BUILD_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 if(CSEF_BUILD_EXAMPLES)
   add_subdirectory(examples)

@@ -1,0 +1,20 @@
+# libFuzzer targets (docs/hardening.md, "Fuzzing"): the HDF5 loader, the OctoMap reader, the
+# bake-config parser and the query line parser. Build in a separate clang build directory:
+#   cmake -S . -B build/fuzz -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang \
+#         -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCSEF_BUILD_FUZZ=ON -DCSEF_BUILD_TESTS=OFF \
+#         -DCSEF_BUILD_BENCH=OFF -DCSEF_BUILD_EXAMPLES=OFF
+# and run e.g. build/fuzz/fuzz/fuzz_hdf5 -max_total_time=60 fuzz/corpus/hdf5 (.ci/fuzz).
+function(csef_add_fuzzer name source)
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE ${ARGN})
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+endfunction()
+
+if(CSEF_BUILD_FORMATS)
+  csef_add_fuzzer(fuzz_hdf5 fuzz_hdf5.cpp csef::formats)
+  csef_add_fuzzer(fuzz_octomap fuzz_octomap.cpp csef::formats)
+endif()
+if(CSEF_BUILD_APPS)
+  csef_add_fuzzer(fuzz_config fuzz_config.cpp csef_cli)
+  csef_add_fuzzer(fuzz_query fuzz_query.cpp csef_cli)
+endif()
