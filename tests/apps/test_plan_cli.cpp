@@ -122,7 +122,7 @@ TEST_CASE("plan: bad input is one line and a non-zero exit, never a crash") {
   CHECK(r.err.find("case.x.start") != std::string::npos);
   r = csef_run({"plan", (dir / "missing.ini").string()});
   CHECK(r.code == 2);
-  CHECK(r.err.find("cannot open") != std::string::npos);
+  CHECK(r.err.find("missing.ini: no such file") != std::string::npos);
 }
 
 TEST_CASE("experiment table1: tables, figures, and the Wilson interval") {
