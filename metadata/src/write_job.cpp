@@ -3,6 +3,7 @@
 #include "csef/formats/hdf5_io.hpp"
 #include "csef/formats/octomap_io.hpp"
 #include "csef/metadata/job_files.hpp"
+#include "csef/metadata/product_files.hpp"
 
 namespace csef::metadata {
 namespace {
@@ -15,20 +16,28 @@ Result<std::vector<WrittenField>> write_tsef(const baker::BakeJob& job, const st
   t.max_memory = options.max_memory;
   Result<std::vector<TsefProduct>> products = tsef_job_files(job, output, t);
   if (!products) return make_error(products.error());
+  // All files of all arms staged first, then renamed together (product_files.hpp).
+  ProductFiles files;
+  auto fail = [&](const std::string& e) { return make_error(files.in_target_terms(e)); };
   std::vector<WrittenField> written;
   for (const TsefProduct& p : products.value()) {
-    if (Result<void> w = formats::write_field(p.path, p.file); !w) return make_error(w.error());
+    Result<std::string> h5 = files.stage(p.path);
+    if (!h5) return make_error(h5.error());
+    if (Result<void> w = formats::write_field(h5.value(), p.file); !w) return fail(w.error());
     WrittenField f{p.path, p.side, p.file.kind, p.file.axes, {}, std::nullopt, p.stats};
     if (job.octomap) {
       const std::string ergo = with_suffix(p.path, ".ot"), color = with_suffix(p.path, ".color.ot");
-      if (Result<void> w = formats::write_ergo_octree(ergo, p.file); !w)
-        return make_error(w.error());
-      if (Result<void> w = formats::write_color_octree(color, p.file); !w)
-        return make_error(w.error());
+      Result<std::string> e = files.stage(ergo);
+      if (!e) return make_error(e.error());
+      if (Result<void> w = formats::write_ergo_octree(e.value(), p.file); !w) return fail(w.error());
+      Result<std::string> c = files.stage(color);
+      if (!c) return make_error(c.error());
+      if (Result<void> w = formats::write_color_octree(c.value(), p.file); !w) return fail(w.error());
       f.trees = {ergo, color};
     }
     written.push_back(std::move(f));
   }
+  if (Result<void> w = files.commit(); !w) return make_error(w.error());
   return written;
 }
 
@@ -48,11 +57,18 @@ Result<std::vector<WrittenField>> write_job(const baker::BakeJob& job, const std
   o.store_gradient = job.store_gradient;
   Result<std::vector<BakeProduct>> products = csef_job_files(job, output, o);
   if (!products) return make_error(products.error());
+  // Every arm is baked before the first file is written, and all are staged before any is
+  // renamed into place, so a failed bake leaves the old product whole (product_files.hpp).
+  ProductFiles files;
   std::vector<WrittenField> written;
   for (const BakeProduct& p : products.value()) {
-    if (Result<void> w = formats::write_field(p.path, p.file); !w) return make_error(w.error());
+    Result<std::string> staged = files.stage(p.path);
+    if (!staged) return make_error(staged.error());
+    if (Result<void> w = formats::write_field(staged.value(), p.file); !w)
+      return make_error(files.in_target_terms(w.error()));
     written.push_back({p.path, p.side, p.file.kind, p.file.axes, {}, p.stats, std::nullopt});
   }
+  if (Result<void> w = files.commit(); !w) return make_error(w.error());
   return written;
 }
 

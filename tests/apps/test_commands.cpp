@@ -91,7 +91,7 @@ TEST_CASE("bad arguments: one line naming the culprit, non-zero exit") {
       {{"bake", good, "--bogus"}, "csef bake: unrecognised option '--bogus'"},
       {{"bake", good, "--threads", "zero"}, "csef bake: --threads: 'zero' is not a whole number"},
       {{"bake", good, "--max-memory", "lots"}, "csef bake: --max-memory: 'lots' is not a byte count"},
-      {{"bake", (dir / "missing.ini").string()}, "cannot open config file"},
+      {{"bake", (dir / "missing.ini").string()}, "missing.ini: no such file"},
       {{"bake", good, "--out", (dir / "x.h5").string(), "--max-memory", "1K", "-q"},
        "max_memory allows 1.0 KiB"},
       {{"bake", good, "--out", "/nonexistent-dir/x.h5", "-q"}, "/nonexistent-dir"},
@@ -125,7 +125,7 @@ TEST_CASE("query: bad point lines are named by line number") {
   CHECK(r.err == "csef query: stdin line 1: 'zero' is not a number\n");
   r = csef_run({"query", file, "--points", (dir / "none.csv").string()});
   CHECK(r.code == 2);
-  CHECK(r.err.find("none.csv: cannot open") != std::string::npos);
+  CHECK(r.err.find("none.csv: no such file") != std::string::npos);
 }
 
 TEST_CASE("--help everywhere") {

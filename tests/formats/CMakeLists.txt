@@ -7,6 +7,7 @@ csef_add_test(formats_tests
     test_atomic_write.cpp
     test_interop.cpp
     test_sizes_and_grid.cpp
+    test_integrity.cpp
     test_support.cpp
     hdf5_edit.cpp
   LIBS csef::formats)
@@ -33,6 +34,7 @@ csef_add_test(octomap_tests
   SOURCES
     test_octomap.cpp
     test_octomap_errors.cpp
+    test_octomap_integrity.cpp
     test_octomap_support.cpp
     test_support.cpp
   LIBS csef::formats octomap octomath)

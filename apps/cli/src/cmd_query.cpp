@@ -7,6 +7,7 @@
 #include "command_line.hpp"
 #include "csef/cli/parse.hpp"
 #include "csef/formats/hdf5_io.hpp"
+#include "csef/formats/input_file.hpp"
 
 namespace csef::cli {
 namespace po = boost::program_options;
@@ -29,7 +30,7 @@ int run_query(const Args& args, std::istream& in, std::ostream& out, std::ostrea
     return err << "csef query: --interpolation '" << mode << "' is not linear or hermite\n",
            kExitBadInput;
   const std::string path = p.vm["file"].as<std::string>();
-  Result<formats::FieldFile> file = formats::read_field(path);
+  Result<formats::FieldFile> file = load_field(path);
   if (!file) return err << "csef query: " << file.error() << "\n", kExitBadInput;
   Result<runtime::AnyGrid> grid = formats::to_runtime_grid(file.value());
   if (!grid) return err << "csef query: " << path << ": " << grid.error() << "\n", kExitBadInput;
@@ -42,6 +43,9 @@ int run_query(const Args& args, std::istream& in, std::ostream& out, std::ostrea
   std::string source = "stdin";
   if (p.vm.count("points")) {
     source = p.vm["points"].as<std::string>();
+    // A directory opens as an empty stream (exit 0, no output), a FIFO blocks: refuse both.
+    if (Result<void> ok = formats::check_regular_file(source); !ok)
+      return err << "csef query: " << ok.error() << "\n", kExitBadInput;
     points_file.open(source);
     if (!points_file) return err << "csef query: " << source << ": cannot open\n", kExitBadInput;
   }

@@ -33,9 +33,12 @@ std::string with_suffix(const std::string& path, const std::string& suffix);
 /// Bakes every arm of `job` (kind csef or tsef) and writes each to
 /// arm_output_path(output, side, several arms). options.threads, quiet and max_memory apply
 /// to both kinds; the gradient layer is stored when job.store_gradient (options.store_gradient
-/// is ignored). Every arm is baked before the first file is written, so a failed bake writes
-/// nothing; each write is atomic on its own. Errors are one line (the bake's, prefixed with
-/// job.path, or the write's, naming the file). Not real-time safe.
+/// is ignored). Every arm is baked before the first file is written, and the product is
+/// all-or-nothing: every file (all arms, and a TSEF's trees) is staged beside its target and
+/// only then are all renamed into place (ProductFiles), so a failed bake or write leaves the
+/// old product whole. A target that is a directory, device, FIFO or socket is refused.
+/// Errors are one line (the bake's, prefixed with job.path, or the write's, naming the
+/// target file). Not real-time safe.
 Result<std::vector<WrittenField>> write_job(const baker::BakeJob& job, const std::string& output,
                                             const baker::BakeOptions& options);
 
