@@ -1,0 +1,97 @@
+// PandaModel: rigid-body dynamics of the Franka Emika Panda through Orocos KDL, for the
+// closed-loop simulation (docs/simulation.md, section 1).
+//
+// The chain follows Franka's modified (Craig) DH table; the link masses, centres of mass
+// and inertias and the joint friction model are the identified ones of Gaz et al. 2019
+// (docs/conventions.md, Panda). KDL types stay in the source file: this header is Eigen only.
+//
+// Not thread-safe: the KDL solvers keep scratch space, so one model serves one thread.
+// Every call allocates nothing after create() (KDL's scratch arrays are sized there).
+#pragma once
+
+#include <memory>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "csef/runtime/result.hpp"
+
+namespace csef::sim {
+
+inline constexpr int kPandaJoints = 7;
+using Vector7 = Eigen::Matrix<double, 7, 1>;
+using Matrix7 = Eigen::Matrix<double, 7, 7>;
+using Jacobian6x7 = Eigen::Matrix<double, 6, 7>;
+
+/// What hangs on the flange, and where the controlled end-effector frame is.
+struct PandaModelOptions {
+  /// Add the Franka Hand's load (0.73 kg, Franka's documented end-effector parameters) to
+  /// link 7; off models the bare flange.
+  bool with_hand = true;
+  /// Flange-to-end-effector transform F_T_EE (m, rad). Default: the Franka Hand's TCP,
+  /// 0.1034 m along the flange z axis and rotated -pi/4 about it (Franka's documentation).
+  Eigen::Isometry3d flange_to_ee = default_flange_to_ee();
+  /// Gravity in the base frame (m/s^2).
+  Eigen::Vector3d gravity = Eigen::Vector3d(0.0, 0.0, -9.81);
+
+  static Eigen::Isometry3d default_flange_to_ee();
+};
+
+/// The Panda's inertial parameters of one body in its link frame (Gaz et al. 2019).
+struct LinkInertia {
+  double mass;              ///< kg
+  Eigen::Vector3d com;      ///< centre of mass in the link frame, m
+  Eigen::Matrix3d inertia;  ///< about the centre of mass, link-frame axes, kg m^2
+};
+
+/// The identified parameters of link i = 1..7 (Gaz et al. 2019, table of inertial
+/// parameters), and the Franka Hand (i = 8, in the flange frame).
+LinkInertia panda_link_inertia(int link);
+
+/// Gaz et al. 2019's friction model (Nm), per joint:
+/// tau_f = phi1 / (1 + exp(-phi2 (dq + phi3))) - phi1 / (1 + exp(-phi2 phi3)),
+/// so tau_f(0) = 0; it opposes motion and is subtracted from the applied torque.
+Vector7 panda_friction(const Vector7& dq) noexcept;
+
+class PandaModel {
+ public:
+  /// Builds the KDL chain; fails with one line on a non-finite option.
+  static Result<PandaModel> create(const PandaModelOptions& options = {});
+
+  PandaModel(PandaModel&&) noexcept;
+  PandaModel& operator=(PandaModel&&) noexcept;
+  ~PandaModel();
+
+  const PandaModelOptions& options() const noexcept;
+
+  /// Joint-space inertia M(q) (kg m^2, symmetric positive definite). q in rad.
+  Matrix7 mass(const Vector7& q) const noexcept;
+  /// Coriolis and centrifugal torques C(q, dq) dq (Nm); dq in rad/s.
+  Vector7 coriolis(const Vector7& q, const Vector7& dq) const noexcept;
+  /// Gravity torques g(q) (Nm): the torques that hold the arm still.
+  Vector7 gravity(const Vector7& q) const noexcept;
+
+  /// Base-to-flange pose O_T_F (m).
+  Eigen::Isometry3d flange_pose(const Vector7& q) const noexcept;
+  /// Base-to-end-effector pose O_T_EE = O_T_F F_T_EE (m).
+  Eigen::Isometry3d ee_pose(const Vector7& q) const noexcept;
+  /// Zero Jacobian of the end-effector, base frame, rows [v; w] (m/rad; 1).
+  Jacobian6x7 zero_jacobian(const Vector7& q) const noexcept;
+  /// Pose of the frame of link i = 1..7 (Craig frame i, after joint i) in the base frame.
+  Eigen::Isometry3d link_pose(const Vector7& q, int link) const noexcept;
+
+  /// Kinetic energy 0.5 dq^T M(q) dq (J) and potential energy -sum m_i g . c_i(q) (J).
+  double kinetic_energy(const Vector7& q, const Vector7& dq) const noexcept;
+  double potential_energy(const Vector7& q) const noexcept;
+
+  /// Forward dynamics ddq = M^-1 (tau - C dq - g) (rad/s^2) for the applied joint torques
+  /// tau (Nm, friction and interaction already included).
+  Vector7 acceleration(const Vector7& q, const Vector7& dq, const Vector7& tau) const noexcept;
+
+ private:
+  struct Impl;
+  explicit PandaModel(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace csef::sim
