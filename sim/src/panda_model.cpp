@@ -18,7 +18,12 @@
 #include <kdl/rotationalinertia.hpp>
 #include <kdl/segment.hpp>
 
+#include "kdl_convert.hpp"
+
 namespace csef::sim {
+
+using detail::to_eigen;
+using detail::to_kdl;
 
 namespace {
 
@@ -70,22 +75,6 @@ constexpr std::array<double, 7> kPhi1 = {0.54615, 0.87224, 0.64068, 1.2794,
 constexpr std::array<double, 7> kPhi2 = {5.1181, 9.0657, 10.136, 5.5903, 8.3469, 17.133, 10.336};
 constexpr std::array<double, 7> kPhi3 = {0.039533, 0.025882,  -0.04607, 0.036194,
                                          0.026226, -0.021047, 0.0035526};
-
-KDL::Frame to_kdl(const Eigen::Isometry3d& t) {
-  const Eigen::Matrix3d& r = t.linear();
-  return KDL::Frame(KDL::Rotation(r(0, 0), r(0, 1), r(0, 2), r(1, 0), r(1, 1), r(1, 2), r(2, 0),
-                                  r(2, 1), r(2, 2)),
-                    KDL::Vector(t.translation().x(), t.translation().y(), t.translation().z()));
-}
-
-Eigen::Isometry3d to_eigen(const KDL::Frame& f) {
-  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-  for (int r = 0; r < 3; ++r) {
-    for (int c = 0; c < 3; ++c) t.linear()(r, c) = f.M(r, c);
-    t.translation()(r) = f.p(r);
-  }
-  return t;
-}
 
 KDL::RigidBodyInertia kdl_inertia(const LinkInertia& l) {
   const Eigen::Matrix3d& i = l.inertia;
