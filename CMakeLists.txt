@@ -28,8 +28,10 @@ cmake_dependent_option(CSEF_BUILD_BAKER "Build csef::baker (needs fields and Ope
                        "CSEF_BUILD_FIELDS" OFF)
 cmake_dependent_option(CSEF_BUILD_PLANNER "Build csef::planner (needs fields and NLopt)" ON
                        "CSEF_BUILD_FIELDS" OFF)
-cmake_dependent_option(CSEF_BUILD_SIM "Build csef::sim (closed-loop Panda simulation; needs Orocos KDL)" ON
-                       "CSEF_BUILD_PLANNER" OFF)
+cmake_dependent_option(CSEF_BUILD_ROBOT "Build csef::robot (impedance controller, references; needs planner)"
+                       ON "CSEF_BUILD_PLANNER" OFF)
+cmake_dependent_option(CSEF_BUILD_SIM "Build csef::sim (closed-loop Panda simulation; needs robot, formats, Orocos KDL)"
+                       ON "CSEF_BUILD_ROBOT;CSEF_BUILD_FORMATS" OFF)
 cmake_dependent_option(CSEF_BUILD_APPS "Build the csef tool (needs baker, formats, planner, Boost)"
                        ON "CSEF_BUILD_BAKER;CSEF_BUILD_FORMATS;CSEF_BUILD_PLANNER" OFF)
 option(CSEF_BUILD_TESTS "Build the Catch2 test suite of the parts that are built" ON)
@@ -65,7 +67,7 @@ if(CSEF_BUILD_APPS)
   find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
 endif()
 set(_parts runtime)
-foreach(_part FIELDS BAKER FORMATS PLANNER SIM APPS TESTS BENCH EXAMPLES)
+foreach(_part FIELDS BAKER FORMATS PLANNER ROBOT SIM APPS TESTS BENCH EXAMPLES)
   if(CSEF_BUILD_${_part})
     string(TOLOWER ${_part} _name)
     list(APPEND _parts ${_name})
@@ -99,6 +101,9 @@ if(CSEF_BUILD_BAKER AND CSEF_BUILD_FORMATS)
 endif()
 if(CSEF_BUILD_PLANNER)
   add_subdirectory(planner)
+endif()
+if(CSEF_BUILD_ROBOT)
+  add_subdirectory(robot)
 endif()
 if(CSEF_BUILD_SIM)
   add_subdirectory(sim)
