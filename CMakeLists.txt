@@ -30,8 +30,8 @@ cmake_dependent_option(CSEF_BUILD_PLANNER "Build csef::planner (needs fields and
                        "CSEF_BUILD_FIELDS" OFF)
 cmake_dependent_option(CSEF_BUILD_ROBOT "Build csef::robot (impedance controller, references; needs planner)"
                        ON "CSEF_BUILD_PLANNER" OFF)
-cmake_dependent_option(CSEF_BUILD_SIM "Build csef::sim (closed-loop Panda simulation; needs robot, formats, Orocos KDL)"
-                       ON "CSEF_BUILD_ROBOT;CSEF_BUILD_FORMATS" OFF)
+cmake_dependent_option(CSEF_BUILD_SIM "Build csef::sim (closed-loop Panda simulation; needs robot and Orocos KDL)"
+                       ON "CSEF_BUILD_ROBOT" OFF)
 cmake_dependent_option(CSEF_BUILD_APPS "Build the csef tool (needs baker, formats, planner, Boost)"
                        ON "CSEF_BUILD_BAKER;CSEF_BUILD_FORMATS;CSEF_BUILD_PLANNER" OFF)
 option(CSEF_BUILD_TESTS "Build the Catch2 test suite of the parts that are built" ON)
