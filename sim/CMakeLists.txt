@@ -6,7 +6,8 @@ find_package(orocos_kdl 1.5 REQUIRED CONFIG)
 add_library(csef_sim
   src/panda_model.cpp
   src/human_arm.cpp
-  src/coupled_plant.cpp)
+  src/coupled_plant.cpp
+  src/trial.cpp)
 add_library(csef::sim ALIAS csef_sim)
 set_target_properties(csef_sim PROPERTIES EXPORT_NAME sim OUTPUT_NAME csef_sim)
 target_include_directories(csef_sim PUBLIC

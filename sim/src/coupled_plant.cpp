@@ -33,49 +33,51 @@ Result<CoupledPlant> CoupledPlant::create(PandaModel robot, std::optional<HumanA
     const Eigen::Isometry3d ee = p.robot_.ee_pose(q0);
     p.handle_ = ee.inverse(Eigen::Isometry) * p.human_->hand_position(q_human0);
   }
+  p.update_terms();
   return p;
 }
 
-Eigen::Vector3d CoupledPlant::handle_position() const noexcept {
-  return robot_.ee_pose(state_.q) * handle_;
+void CoupledPlant::update_terms() noexcept {
+  Terms& t = terms_;
+  const PlantState& s = state_;
+  t.ee = robot_.ee_pose(s.q);
+  t.j = robot_.zero_jacobian(s.q);
+  t.m = robot_.mass(s.q);
+  t.c = robot_.coriolis(s.q, s.dq);
+  t.g = robot_.gravity(s.q);
+  if (!human_) return;
+  t.hand = human_->hand_position(s.q_human);
+  t.jh = human_->hand_jacobian(s.q_human);
+  t.mh = human_->mass(s.q_human);
+  t.ch = human_->coriolis(s.q_human, s.dq_human);
+  t.gh = human_->gravity(s.q_human);
+  const Eigen::Vector3d r = t.ee.linear() * handle_;
+  const Eigen::Vector3d v_handle = t.j.topRows<3>() * s.dq + (t.j.bottomRows<3>() * s.dq).cross(r);
+  t.force = options_.grasp.stiffness * (t.hand - (t.ee.translation() + r)) +
+            options_.grasp.damping * (t.jh * s.dq_human - v_handle);
 }
 
-Eigen::Vector3d CoupledPlant::force_at(const Eigen::Isometry3d& ee,
-                                       const Jacobian6x7& j) const noexcept {
-  if (!human_) return Eigen::Vector3d::Zero();
-  const Eigen::Vector3d r = ee.linear() * handle_;
-  const Eigen::Vector3d p_handle = ee.translation() + r;
-  const Eigen::Vector3d v_handle =
-      j.topRows<3>() * state_.dq + (j.bottomRows<3>() * state_.dq).cross(r);
-  const Eigen::Vector3d p_hand = human_->hand_position(state_.q_human);
-  const Eigen::Vector3d v_hand = human_->hand_jacobian(state_.q_human) * state_.dq_human;
-  return options_.grasp.stiffness * (p_hand - p_handle) +
-         options_.grasp.damping * (v_hand - v_handle);
-}
+Eigen::Vector3d CoupledPlant::handle_position() const noexcept { return terms_.ee * handle_; }
 
-Eigen::Vector3d CoupledPlant::grasp_force() const noexcept {
-  return force_at(robot_.ee_pose(state_.q), robot_.zero_jacobian(state_.q));
-}
+Eigen::Vector3d CoupledPlant::grasp_force() const noexcept { return terms_.force; }
 
 double CoupledPlant::grasp_energy() const noexcept {
   if (!human_) return 0.0;
-  const Eigen::Vector3d d = human_->hand_position(state_.q_human) - handle_position();
-  return 0.5 * options_.grasp.stiffness * d.squaredNorm();
+  return 0.5 * options_.grasp.stiffness * (terms_.hand - handle_position()).squaredNorm();
 }
 
 robot::PandaState CoupledPlant::panda_state() const noexcept {
   robot::PandaState s;
   s.q = state_.q;
   s.dq = state_.dq;
-  s.O_T_EE = robot_.ee_pose(state_.q);
-  s.zero_jacobian = robot_.zero_jacobian(state_.q);
-  s.coriolis = robot_.coriolis(state_.q, state_.dq);
-  s.mass = robot_.mass(state_.q);
+  s.O_T_EE = terms_.ee;
+  s.zero_jacobian = terms_.j;
+  s.coriolis = terms_.c;
+  s.mass = terms_.m;
   s.has_mass = true;
   if (human_) {
-    const Eigen::Vector3d f = force_at(s.O_T_EE, s.zero_jacobian);
-    s.external_wrench.head<3>() = f;
-    s.external_wrench.tail<3>() = (s.O_T_EE.linear() * handle_).cross(f);
+    s.external_wrench.head<3>() = terms_.force;
+    s.external_wrench.tail<3>() = (terms_.ee.linear() * handle_).cross(terms_.force);
     s.has_external_wrench = true;
   }
   return s;
@@ -85,19 +87,19 @@ TickReport CoupledPlant::tick(const Vector7& tau_cmd) noexcept {
   TickReport rep;
   const double h = options_.control_period / options_.substeps;
   for (int k = 0; k < options_.substeps; ++k) {
-    const Eigen::Isometry3d ee = robot_.ee_pose(state_.q);
-    const Jacobian6x7 j = robot_.zero_jacobian(state_.q);
-    const Eigen::Vector3d f = force_at(ee, j);
+    const Terms& t = terms_;
     Eigen::Matrix<double, 6, 1> wrench;
-    wrench.head<3>() = f;
-    wrench.tail<3>() = (ee.linear() * handle_).cross(f);
-    Vector7 tau = tau_cmd + robot_.gravity(state_.q);
+    wrench.head<3>() = t.force;
+    wrench.tail<3>() = (t.ee.linear() * handle_).cross(t.force);
+    Vector7 tau = tau_cmd + t.g;
     if (options_.friction) tau -= panda_friction(state_.dq);
     rep.tau_applied = tau;
-    const Vector7 ddq = robot_.acceleration(state_.q, state_.dq, tau + j.transpose() * wrench);
+    const Vector7 ddq = t.m.llt().solve(tau + t.j.transpose() * wrench - t.c - t.g);
     if (human_) {
-      const Vector4 tau_h = human_->muscle_torque(state_.q_human, state_.dq_human, state_.q_intent);
-      const Vector4 ddqh = human_->acceleration(state_.q_human, state_.dq_human, tau_h, -f);
+      const HumanArmOptions& ho = human_->options();
+      const Vector4 tau_h =
+          ho.stiffness * (state_.q_intent - state_.q_human) - ho.damping * state_.dq_human + t.gh;
+      const Vector4 ddqh = t.mh.llt().solve(tau_h - t.jh.transpose() * t.force - t.ch - t.gh);
       state_.dq_human += h * ddqh;
       state_.q_human += h * state_.dq_human;
       if (options_.intent_time_constant > 0.0 && std::isfinite(options_.intent_time_constant))
@@ -105,10 +107,11 @@ TickReport CoupledPlant::tick(const Vector7& tau_cmd) noexcept {
       rep.tau_human = tau_h;
       rep.effort += h * tau_h.squaredNorm();
     }
+    rep.force = t.force;
     state_.dq += h * ddq;
     state_.q += h * state_.dq;
     state_.time += h;
-    rep.force = f;
+    update_terms();
   }
   rep.finite = state_.q.allFinite() && state_.dq.allFinite() && state_.q_human.allFinite() &&
                state_.dq_human.allFinite();

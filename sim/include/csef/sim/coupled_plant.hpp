@@ -28,12 +28,12 @@ struct GraspOptions {
 
 struct PlantOptions {
   double control_period = 1e-3;  ///< s, the Panda's 1 kHz
-  int substeps = 2;              ///< integration steps per control tick, >= 1
+  int substeps = 1;              ///< integration steps per control tick, >= 1
   bool friction = true;          ///< apply Gaz et al.'s joint friction
   GraspOptions grasp;
   /// The human's intent posture follows its actual one with this time constant (s): the
   /// follower gives in to where it is led. 0 (or inf): the intent stays where it started.
-  double intent_time_constant = 0.5;
+  double intent_time_constant = 0.3;
 };
 
 struct PlantState {
@@ -78,8 +78,21 @@ class CoupledPlant {
   double grasp_energy() const noexcept;
 
  private:
+  // Every model term at the current state, computed once per state (KDL dominates the cost).
+  struct Terms {
+    Eigen::Isometry3d ee = Eigen::Isometry3d::Identity();
+    Jacobian6x7 j = Jacobian6x7::Zero();
+    Matrix7 m = Matrix7::Identity();
+    Vector7 c = Vector7::Zero(), g = Vector7::Zero();
+    Eigen::Vector3d hand = Eigen::Vector3d::Zero(), force = Eigen::Vector3d::Zero();
+    Eigen::Matrix<double, 3, 4> jh = Eigen::Matrix<double, 3, 4>::Zero();
+    Matrix4 mh = Matrix4::Identity();
+    Vector4 ch = Vector4::Zero(), gh = Vector4::Zero();
+  };
   CoupledPlant(PandaModel robot, std::optional<HumanArm> human, const PlantOptions& options);
-  Eigen::Vector3d force_at(const Eigen::Isometry3d& ee, const Jacobian6x7& j) const noexcept;
+  void update_terms() noexcept;
+
+  Terms terms_;
 
   PandaModel robot_;
   std::optional<HumanArm> human_;

@@ -35,8 +35,8 @@ struct HumanArmOptions {
   /// chain's gimbal lock (q2 = +-pi/2), where the rigid-body M alone is singular.
   double armature = 0.01;
   /// Compliant-follower gains around the intent posture (Nm/rad, Nm s/rad).
-  double stiffness = 15.0;
-  double damping = 3.0;
+  double stiffness = 5.0;
+  double damping = 1.5;
 };
 
 class HumanArm {

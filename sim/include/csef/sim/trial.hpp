@@ -1,0 +1,91 @@
+// One simulated trial (docs/simulation.md, section 4): a human posture plan -- the CSEF
+// planner's or the point-to-point minimum-jerk baseline's, from the same start to the same
+// target -- executed by the Panda's Cartesian impedance controller with the human holding
+// the handle, logged every 1 ms tick and summarised by the paper's measures.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "csef/fields/models/upper_limb4/upper_limb4.hpp"
+#include "csef/planner/case2.hpp"
+#include "csef/planner/ptp_planner.hpp"
+#include "csef/robot/cartesian_impedance.hpp"
+#include "csef/runtime/grid.hpp"
+#include "csef/sim/coupled_plant.hpp"
+
+namespace csef::sim {
+
+enum class Method { Csef = 0, Ptp = 1 };
+/// "csef", "ptp".
+const char* to_string(Method m) noexcept;
+
+struct TrialSpec {
+  std::string name;                    ///< e.g. "S1/start_a"
+  std::string subject = "S1";          ///< for the tables
+  fields::UpperLimb4 arm;              ///< the subject's arm (its side, segments, limits)
+  Vector4 q_start = Vector4::Zero();   ///< human start posture (rad)
+  Vector4 q_target = Vector4::Zero();  ///< human target posture (rad); its hand is the target
+  /// The shoulder frame in the robot base frame (m): where the subject stands.
+  Eigen::Isometry3d world_from_shoulder = Eigen::Isometry3d::Identity();
+  /// Seed of the Panda IK that puts the end effector at the start hand (rad); the EE keeps
+  /// the seed's orientation.
+  Vector7 robot_seed = Vector7::Zero();
+  HumanArmOptions human;              ///< gains and body mass (world_from_shoulder ignored)
+  PlantOptions plant;                 ///< integration, friction, grasp, intent
+  robot::ImpedanceOptions impedance;  ///< the controller
+  planner::Case2Options csef;         ///< CSEF planner (potential walk to q_target)
+  planner::PtpOptions ptp;            ///< PTP baseline
+  double lead_time = 0.6;             ///< s at rest before the reference moves (the stiffness ramp)
+  double hold_time = 1.5;             ///< s the final reference is held after the plan ends
+};
+
+/// Per-tick log (all vectors have ticks() entries).
+struct TrialLog {
+  std::vector<double> time;                          ///< s
+  std::vector<Vector7> q, dq, tau;                   ///< robot (rad, rad/s, Nm without gravity)
+  std::vector<Eigen::Vector3d> reference, ee, hand;  ///< robot target, EE, human hand (m)
+  std::vector<Vector4> q_human, q_planned;           ///< executed and planned human (rad)
+  std::vector<double> rula, surrogate, f_e;          ///< RULA grand score, surrogate, CSEF
+  std::vector<Eigen::Vector3d> force;                ///< grasp force on the robot (N)
+  std::size_t ticks() const noexcept { return time.size(); }
+};
+
+struct TrialSummary {
+  std::string name, subject;
+  Method method = Method::Csef;
+  std::string plan_status;         ///< the planner's status ("reached", ...)
+  bool ok = false;                 ///< planned, executed without a non-finite state
+  double plan_duration = 0.0;      ///< s
+  double mean_surrogate = 0.0;     ///< time average over the motion of the RULA surrogate
+  double mean_rula = 0.0;          ///< ... of the RULA grand score
+  double mean_f_e = 0.0;           ///< ... of the baked CSEF (weighted rad)
+  Vector4 rmse = Vector4::Zero();  ///< planned vs executed human joints over the motion (rad)
+  double effort = 0.0;             ///< integral of |human joint torques|^2 (N^2 m^2 s)
+  double peak_force = 0.0;         ///< max |grasp force| (N)
+  double max_torque = 0.0;         ///< max |tau_i| commanded (Nm)
+  double max_torque_rate = 0.0;    ///< max |tau_i(k) - tau_i(k-1)| / 1 ms (Nm/s)
+  double final_hand_error = 0.0;   ///< |hand - FK(q_target)| at the end (m)
+  double wall_time = 0.0;          ///< s spent simulating
+  double sim_time = 0.0;           ///< s simulated
+};
+
+struct TrialResult {
+  TrialSummary summary;
+  TrialLog log;
+  std::vector<Vector4> plan;      ///< the planned human path (rad)
+  std::vector<double> plan_time;  ///< its time stamps (s)
+};
+
+/// Plans with `method` on the baked CSEF `field` of spec.arm and simulates the execution.
+/// Errors (one line): the robot cannot reach the start hand, the planner fails outright.
+Result<TrialResult> run_trial(const runtime::Grid<4>& field, const TrialSpec& spec, Method method);
+
+/// The posture of least baked f_e whose hand is at `hand` (m, shoulder frame), over the
+/// swivel circle of both Euler branches within the limits; error when none is feasible.
+Result<Vector4> ergonomic_posture(const runtime::Grid<4>& field, const fields::UpperLimb4& arm,
+                                  const Eigen::Vector3d& hand);
+
+}  // namespace csef::sim

@@ -1,0 +1,178 @@
+#include "csef/sim/trial.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numbers>
+
+#include "csef/fields/models/upper_limb4/ik_swivel.hpp"
+#include "csef/fields/rula_score.hpp"
+#include "csef/fields/rula_surrogate.hpp"
+#include "csef/robot/hand_to_robot.hpp"
+
+namespace csef::sim {
+
+const char* to_string(Method m) noexcept { return m == Method::Csef ? "csef" : "ptp"; }
+
+namespace {
+
+// The planned posture at plan time t (s): linear between the plan's time stamps, held
+// before the first and after the last. `k` is the caller's cursor (t never decreases).
+Vector4 plan_at(const std::vector<Vector4>& q, const std::vector<double>& time, double t,
+                std::size_t& k) {
+  if (t <= time.front()) return q.front();
+  if (t >= time.back()) return q.back();
+  while (k + 1 < time.size() && time[k + 1] < t) ++k;
+  const double span = time[k + 1] - time[k];
+  const double s = span > 0.0 ? (t - time[k]) / span : 1.0;
+  return (1.0 - s) * q[k] + s * q[k + 1];
+}
+
+}  // namespace
+
+Result<Vector4> ergonomic_posture(const runtime::Grid<4>& field, const fields::UpperLimb4& arm,
+                                  const Eigen::Vector3d& hand) {
+  const fields::SwivelFamily family(arm, hand);
+  if (!family.reachable()) return make_error("ergonomic posture: the hand target is out of reach");
+  constexpr int kSamples = 720;
+  double best = INFINITY;
+  Vector4 q_best = Vector4::Zero();
+  const Vector4 lo = arm.info().lower.head<4>(), hi = arm.info().upper.head<4>();
+  for (int branch = 0; branch < 2; ++branch)
+    for (int i = 0; i < kSamples; ++i) {
+      const Vector4 q = family.joints(branch, 2 * std::numbers::pi * i / kSamples);
+      if ((q.array() < lo.array()).any() || (q.array() > hi.array()).any()) continue;
+      const double v = field.sample(q).value;
+      if (v < best) {
+        best = v;
+        q_best = q;
+      }
+    }
+  if (!std::isfinite(best))
+    return make_error(
+        "ergonomic posture: no posture within the joint limits reaches the hand target");
+  return q_best;
+}
+
+Result<TrialResult> run_trial(const runtime::Grid<4>& field, const TrialSpec& spec, Method method) {
+  const auto wall0 = std::chrono::steady_clock::now();
+  const fields::UpperLimb4& arm = spec.arm;
+  TrialResult r;
+  TrialSummary& s = r.summary;
+  s.name = spec.name;
+  s.subject = spec.subject;
+  s.method = method;
+
+  // 1. The plan of the human posture.
+  const Eigen::Vector3d p0 = Eigen::Vector3d::Zero();  // task frame = shoulder frame
+  const planner::Plan plan =
+      method == Method::Csef
+          ? planner::plan_to_posture(field, arm, p0, spec.q_start, spec.q_target, spec.csef)
+          : planner::plan_ptp(field, arm, p0, spec.q_start, arm.fk(spec.q_target), spec.ptp);
+  s.plan_status = planner::to_string(plan.status);
+  if (plan.size() < 1)
+    return make_error(spec.name + ": " + to_string(method) + " planner: " + plan.message);
+  for (std::size_t k = 0; k < plan.size(); ++k) {
+    r.plan.push_back(plan.q[k].head<4>());
+    r.plan_time.push_back(plan.time.size() == plan.size() ? plan.time[k] : 0.0);
+  }
+  s.plan_duration = r.plan_time.back();
+
+  // 2. The robot at the start hand, the human holding its handle.
+  Result<PandaModel> model = PandaModel::create();
+  if (!model) return with_context(spec.name, model);
+  const Eigen::Vector3d hand0 = spec.world_from_shoulder * arm.fk(spec.q_start);
+  Eigen::Isometry3d ee0 = model->ee_pose(spec.robot_seed);
+  ee0.translation() = hand0;
+  Result<Vector7> q0 = panda_ik(*model, ee0, spec.robot_seed);
+  if (!q0) return make_error(spec.name + ": the robot cannot reach the start hand: " + q0.error());
+  HumanArmOptions ho = spec.human;
+  ho.world_from_shoulder = spec.world_from_shoulder;
+  Result<HumanArm> human = HumanArm::create(arm, ho);
+  if (!human) return with_context(spec.name, human);
+  Result<CoupledPlant> plant =
+      CoupledPlant::create(std::move(*model), std::move(*human), spec.plant, *q0, spec.q_start);
+  if (!plant) return with_context(spec.name, plant);
+  Result<robot::CartesianImpedanceController> ctrl =
+      robot::CartesianImpedanceController::create(spec.impedance);
+  if (!ctrl) return with_context(spec.name, ctrl);
+  robot::PandaState state = plant->panda_state();
+  ctrl->start(state);
+  const robot::HandToRobot mapping =
+      robot::HandToRobot::calibrate(spec.world_from_shoulder, arm.fk(spec.q_start), state.O_T_EE);
+
+  // 3. The loop: reference from the plan, impedance law, plant.
+  const double dt = spec.plant.control_period;
+  const double t_end = spec.lead_time + s.plan_duration + spec.hold_time;
+  const auto ticks = static_cast<std::size_t>(std::ceil(t_end / dt));
+  TrialLog& log = r.log;
+  std::size_t cursor = 0;
+  Vector7 tau_prev = Vector7::Zero();
+  double score_time = 0.0;
+  Vector4 sq_err = Vector4::Zero();
+  s.ok = true;
+  for (std::size_t k = 0; k < ticks; ++k) {
+    const double t = static_cast<double>(k) * dt;
+    const double t_plan = t - spec.lead_time;
+    const Vector4 q_plan = plan_at(r.plan, r.plan_time, t_plan, cursor);
+    const robot::CartesianPose ref = mapping.reference(arm.fk(q_plan));
+    ctrl->set_target(ref);
+    state = plant->panda_state();
+    const robot::ControlOutput out = ctrl->update(state);
+    const PlantState& ps = plant->state();
+    const Vector4 qh = ps.q_human;
+
+    auto sur = fields::rula_surrogate(arm, qh);
+    auto rula = fields::rula_score(arm, qh);
+    const double f_e = field.sample(qh).value;
+    log.time.push_back(t);
+    log.q.push_back(ps.q);
+    log.dq.push_back(ps.dq);
+    log.tau.push_back(out.tau);
+    log.reference.push_back(ref.position);
+    log.ee.push_back(state.O_T_EE.translation());
+    log.hand.push_back(plant->human()->hand_position(qh));  // (cheap next to the plant)
+    log.q_human.push_back(qh);
+    log.q_planned.push_back(q_plan);
+    log.surrogate.push_back(sur ? sur->value : NAN);
+    log.rula.push_back(rula ? rula->score_c : NAN);
+    log.f_e.push_back(f_e);
+    log.force.push_back(state.external_wrench.head<3>());
+
+    // The measures over the motion, t_plan in [0, T].
+    if (t_plan >= 0.0 && t_plan <= s.plan_duration) {
+      score_time += dt;
+      s.mean_surrogate += dt * log.surrogate.back();
+      s.mean_rula += dt * log.rula.back();
+      s.mean_f_e += dt * f_e;
+      sq_err += dt * (qh - q_plan).cwiseAbs2();
+    }
+    s.peak_force = std::max(s.peak_force, log.force.back().norm());
+    s.max_torque = std::max(s.max_torque, out.tau.cwiseAbs().maxCoeff());
+    if (k > 0)
+      s.max_torque_rate =
+          std::max(s.max_torque_rate, (out.tau - tau_prev).cwiseAbs().maxCoeff() / dt);
+    tau_prev = out.tau;
+
+    const TickReport rep = plant->tick(out.tau);
+    s.effort += rep.effort;
+    if (!rep.finite) {
+      s.ok = false;
+      break;
+    }
+  }
+  if (score_time > 0.0) {
+    s.mean_surrogate /= score_time;
+    s.mean_rula /= score_time;
+    s.mean_f_e /= score_time;
+    s.rmse = (sq_err / score_time).cwiseSqrt();
+  }
+  s.final_hand_error = (plant->human()->hand_position(plant->state().q_human) -
+                        spec.world_from_shoulder * arm.fk(spec.q_target))
+                           .norm();
+  s.sim_time = plant->state().time;
+  s.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  return r;
+}
+
+}  // namespace csef::sim

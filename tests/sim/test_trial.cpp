@@ -1,0 +1,54 @@
+// A guidance trial end to end on a small analytic field: both methods plan from the same
+// start to the same target, execute within the Panda's limits and reach the target.
+#include <numbers>
+
+#include <catch2/catch.hpp>
+
+#include "../planner/planner_test_util.hpp"
+#include "csef/fields/models/upper_limb4/presets.hpp"
+#include "csef/sim/trial.hpp"
+
+using namespace csef;
+
+namespace {
+constexpr double kPi = std::numbers::pi;
+
+sim::TrialSpec guidance_spec(const fields::UpperLimb4& arm) {
+  sim::TrialSpec spec;
+  spec.name = "test";
+  spec.arm = arm;
+  spec.q_start = sim::Vector4(0.4, 0.6, 0.2, -0.2);
+  spec.q_target = sim::Vector4(0.0, 0.0, 0.0, kPi / 6);
+  spec.world_from_shoulder = Eigen::Isometry3d::Identity();
+  spec.world_from_shoulder.translation() = Eigen::Vector3d(0.85, 0.1, 0.75);
+  spec.world_from_shoulder.linear() =
+      Eigen::AngleAxisd(kPi, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  spec.robot_seed << 0, -kPi / 4, 0, -3 * kPi / 4, 0, kPi / 2, kPi / 4;
+  return spec;
+}
+}  // namespace
+
+TEST_CASE("Guidance trial: CSEF and PTP plans executed in closed loop", "[sim][trial]") {
+  const fields::UpperLimb4 arm;
+  const runtime::Grid<4> grid =
+      test::sample_grid<4>(fields::paper_upper_limb4_csef(), arm.info().lower, arm.info().upper, 9);
+  const sim::TrialSpec spec = guidance_spec(arm);
+  for (sim::Method m : {sim::Method::Csef, sim::Method::Ptp}) {
+    auto r = sim::run_trial(grid, spec, m);
+    REQUIRE(r.ok());
+    const sim::TrialSummary& s = r->summary;
+    INFO(sim::to_string(m) << ": plan " << s.plan_status << " " << s.plan_duration << " s, f_e "
+                           << s.mean_f_e << ", surrogate " << s.mean_surrogate << ", rmse "
+                           << s.rmse.transpose() << ", force " << s.peak_force << " N, final "
+                           << s.final_hand_error << " m, tau " << s.max_torque << ", rate "
+                           << s.max_torque_rate << ", wall " << s.wall_time << " s for "
+                           << s.sim_time << " s");
+    CHECK(s.ok);
+    CHECK(s.plan_status == "reached");
+    CHECK(r->plan.front() == spec.q_start);
+    CHECK(s.max_torque <= 87.0);
+    CHECK(s.max_torque_rate <= 1000.0 * (1 + 1e-9));
+    CHECK(s.final_hand_error < 0.02);
+    CHECK(r->log.ticks() > 1000);
+  }
+}
