@@ -29,6 +29,12 @@ target_include_directories(csef_cli SYSTEM PRIVATE ${HDF5_INCLUDE_DIRS})
 target_compile_definitions(csef_cli PRIVATE CSEF_SOURCE_TREE="${PROJECT_SOURCE_DIR}")
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/tools/ DESTINATION ${CMAKE_INSTALL_DATADIR}/csef/tools)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/configs/ DESTINATION ${CMAKE_INSTALL_DATADIR}/csef/configs)
+# simulate: the closed-loop simulation, when csef::sim is built.
+if(CSEF_BUILD_SIM)
+  target_sources(csef_cli PRIVATE cli/src/sim_config.cpp cli/src/cmd_simulate.cpp)
+  target_link_libraries(csef_cli PUBLIC csef_sim)
+  target_compile_definitions(csef_cli PUBLIC CSEF_HAVE_SIM=1)
+endif()
 
 add_executable(csef csef/main.cpp)
 target_link_libraries(csef PRIVATE csef_cli)

@@ -19,6 +19,7 @@ constexpr const char* kUsage =
     "  score --q a,b,c,d  RULA score, its parts and the surrogate of one posture\n"
     "  plan CONFIG.ini    plan one case (csef, tsef or ptp planner): path as CSV, HDF5, PNG\n"
     "  experiment table1  the paper's Table I and Fig. 5: three planners, named and random cases\n"
+    "  simulate CONFIG    the HRC tasks in closed-loop simulation: Panda, controller, human\n"
     "\n"
     "'csef <command> --help' describes a command's options.\n";
 }  // namespace
@@ -48,6 +49,9 @@ int run_main(int argc, const char* const* argv, std::istream& in, std::ostream& 
     if (command == "score") return run_score(args, out, err);
     if (command == "plan") return run_plan(args, out, err);
     if (command == "experiment") return run_experiment(args, out, err);
+#ifdef CSEF_HAVE_SIM
+    if (command == "simulate") return run_simulate(args, out, err);
+#endif
   } catch (const std::exception& e) {
     // Libraries return errors; this is the last line of defence, never the plan.
     err << "csef " << command << ": internal error: " << e.what() << "\n";

@@ -19,6 +19,8 @@ int run_slice(const Args& args, std::ostream& out, std::ostream& err);
 int run_score(const Args& args, std::ostream& out, std::ostream& err);
 int run_plan(const Args& args, std::ostream& out, std::ostream& err);
 int run_experiment(const Args& args, std::ostream& out, std::ostream& err);
+/// Built with csef::sim only (CSEF_HAVE_SIM).
+int run_simulate(const Args& args, std::ostream& out, std::ostream& err);
 
 /// Dispatches argv to a subcommand; prints usage for --help or no arguments.
 int run_main(int argc, const char* const* argv, std::istream& in, std::ostream& out,

@@ -1,0 +1,290 @@
+// csef simulate CONFIG --out DIR: the paper's HRC tasks (section V-B) replayed in closed-loop
+// simulation (docs/simulation.md) -- every subject x start (x workpiece) trial planned by the
+// CSEF planner and by the PTP minimum-jerk baseline with identical start and target, executed
+// by the Panda impedance controller with the simulated human holding the handle. Writes one
+// HDF5 log per trial and method, the summary (CSV, Markdown: Table II-like mean +- sd per
+// subject and arm) and the figures (tools/plot_sim.py).
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <ostream>
+#include <random>
+#include <sstream>
+
+#include <hdf5.h>
+#include <hdf5_hl.h>
+
+#include "command_line.hpp"
+#include "csef/baker/bake_job.hpp"
+#include "csef/cli/figure_script.hpp"
+#include "csef/cli/path_output.hpp"
+#include "csef/cli/sim_config.hpp"
+#include "csef/formats/hdf5_io.hpp"
+#include "csef/metadata/job_files.hpp"
+#include "csef/sim/trial.hpp"
+
+namespace csef::cli {
+namespace po = boost::program_options;
+
+namespace {
+
+std::string num(double v, int precision = 4) {
+  std::ostringstream o;
+  o.setf(std::ios::fixed);
+  o.precision(precision);
+  o << v;
+  return o.str();
+}
+
+// One trial's log as HDF5 (written to a temporary name, renamed when complete).
+Result<void> write_log(const std::string& path, const sim::TrialResult& r) {
+  const std::string temp = path + ".part";
+  H5E_auto2_t old_func = nullptr;
+  void* old_data = nullptr;
+  H5Eget_auto2(H5E_DEFAULT, &old_func, &old_data);
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  const hid_t f = H5Fcreate(temp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  bool ok = f >= 0;
+  const sim::TrialLog& log = r.log;
+  const hsize_t n = log.ticks();
+  auto dataset = [&](const char* name, const auto& rows, int cols, const char* units,
+                     const char* what) {
+    if (!ok) return;
+    std::vector<double> data(n * static_cast<hsize_t>(cols));
+    for (hsize_t k = 0; k < n; ++k) {
+      if constexpr (std::is_same_v<std::decay_t<decltype(rows[0])>, double>) {
+        data[k] = rows[k];
+      } else {
+        for (int j = 0; j < cols; ++j) data[k * static_cast<hsize_t>(cols) + j] = rows[k](j);
+      }
+    }
+    const hsize_t dims[2] = {n, static_cast<hsize_t>(cols)};
+    ok = H5LTmake_dataset_double(f, name, cols == 1 ? 1 : 2, dims, data.data()) >= 0 &&
+         H5LTset_attribute_string(f, name, "units", units) >= 0 &&
+         H5LTset_attribute_string(f, name, "long_name", what) >= 0;
+  };
+  dataset("time", log.time, 1, "s", "control tick time");
+  dataset("robot_q", log.q, 7, "rad", "Panda joint positions");
+  dataset("robot_dq", log.dq, 7, "rad/s", "Panda joint velocities");
+  dataset("robot_tau", log.tau, 7, "Nm", "commanded torques without gravity");
+  dataset("reference", log.reference, 3, "m", "end-effector target position, robot base frame");
+  dataset("ee", log.ee, 3, "m", "end-effector position, robot base frame");
+  dataset("hand", log.hand, 3, "m", "human hand position, robot base frame");
+  dataset("human_q", log.q_human, 4, "rad", "executed human joints");
+  dataset("human_q_planned", log.q_planned, 4, "rad", "planned human joints");
+  dataset("rula", log.rula, 1, "1", "RULA grand score of the executed posture");
+  dataset("rula_surrogate", log.surrogate, 1, "1", "continuous RULA surrogate");
+  dataset("f_e", log.f_e, 1, "rad", "baked CSEF at the executed posture (weighted rad)");
+  dataset("interaction_force", log.force, 3, "N", "grasp force on the robot handle");
+  const sim::TrialSummary& s = r.summary;
+  if (ok)
+    ok = H5LTset_attribute_string(f, "/", "trial", s.name.c_str()) >= 0 &&
+         H5LTset_attribute_string(f, "/", "method", sim::to_string(s.method)) >= 0 &&
+         H5LTset_attribute_string(f, "/", "plan_status", s.plan_status.c_str()) >= 0;
+  if (f >= 0) ok = H5Fclose(f) >= 0 && ok;
+  H5Eset_auto2(H5E_DEFAULT, old_func, old_data);
+  std::error_code ec;
+  if (!ok) {
+    std::filesystem::remove(temp, ec);
+    return make_error(path + ": cannot write HDF5");
+  }
+  std::filesystem::rename(temp, path, ec);
+  if (ec) return make_error(path + ": cannot rename the finished log");
+  return {};
+}
+
+struct Stat {
+  std::vector<double> v;
+  double mean() const {
+    double s = 0;
+    for (double x : v) s += x;
+    return v.empty() ? 0.0 : s / static_cast<double>(v.size());
+  }
+  double sd() const {
+    if (v.size() < 2) return 0.0;
+    const double m = mean();
+    double s = 0;
+    for (double x : v) s += (x - m) * (x - m);
+    return std::sqrt(s / static_cast<double>(v.size() - 1));
+  }
+  std::string pm(int p = 3) const { return num(mean(), p) + " +- " + num(sd(), p); }
+};
+
+}  // namespace
+
+int run_simulate(const Args& args, std::ostream& out, std::ostream& err) {
+  po::options_description desc("options");
+  desc.add_options()("config", po::value<std::string>()->required(),
+                     "simulation config (configs/sim_*.ini)")(
+      "out", po::value<std::string>()->required(), "output folder (created)")(
+      "no-figures", "write no PNG (no python3 needed)");
+  po::positional_options_description pos;
+  pos.add("config", 1);
+  ParsedCommand p = parse_command("simulate", args, desc, pos, "CONFIG.ini --out DIR", out, err);
+  if (p.help) return kExitOk;
+  if (!p.ok) return kExitBadInput;
+  auto fail = [&](const std::string& line) {
+    err << "csef simulate: " << line << "\n";
+    return kExitBadInput;
+  };
+  Result<SimConfig> config = load_sim_config(p.vm["config"].as<std::string>());
+  if (!config) return fail(config.error());
+  const SimConfig& c = *config;
+  const std::filesystem::path dir = p.vm["out"].as<std::string>();
+  std::error_code ec;
+  std::filesystem::create_directories(dir / "trials", ec);
+  if (ec || !std::filesystem::is_directory(dir / "trials"))
+    return fail(dir.string() + ": cannot create the output folder");
+
+  std::vector<sim::TrialSummary> summaries;
+  std::ostringstream series;  // downsampled curves for the figures
+  series << "trial,subject,method,time,surrogate,f_e,hand_x,hand_y,hand_z\n";
+  std::mt19937_64 rng(c.seed);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  for (const SimSubject& subject : c.subjects) {
+    baker::BakeJob job = subject.field;
+    if (c.grid_points > 0) job.points.assign(4, c.grid_points);
+    baker::BakeOptions bo;
+    bo.quiet = true;
+    Result<std::vector<metadata::BakeProduct>> baked = metadata::csef_job_files(job, "", bo);
+    if (!baked) return fail(subject.field.path + ": " + baked.error());
+    Result<runtime::AnyGrid> any = formats::to_runtime_grid(baked->front().file);
+    if (!any) return fail(subject.field.path + ": " + any.error());
+    const runtime::Grid<4>* grid = any->as<4>();
+    if (!grid) return fail(subject.field.path + ": the CSEF grid is not 4-D");
+    Result<fields::ArmModel> model = baker::arm_model(job, job.arms.front());
+    if (!model) return fail(subject.field.path + ": " + model.error());
+    const auto* arm = std::get_if<fields::UpperLimb4>(&*model);
+    if (!arm) return fail(subject.field.path + ": not an upper_limb4 arm");
+    const std::string side = job.arms.front() == fields::Side::Left ? "left" : "right";
+
+    for (const SimStart& start : c.starts) {
+      const int n_work = c.scenario == "drilling" ? c.workpieces : 1;
+      for (int w = 0; w < n_work; ++w) {
+        sim::TrialSpec spec = c.base;
+        spec.subject = subject.name;
+        spec.arm = *arm;
+        spec.q_start = start.q;
+        spec.name = subject.name + "_" + start.name;
+        spec.human.body_mass = subject.body_mass;
+        spec.world_from_shoulder = Eigen::Isometry3d::Identity();
+        spec.world_from_shoulder.translation() = subject.shoulder;
+        spec.world_from_shoulder.linear() =
+            Eigen::AngleAxisd(subject.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+        if (c.scenario == "guidance") {
+          spec.q_target = c.target;
+        } else {
+          const Eigen::Vector3d hand =
+              c.drill_point + c.drill_spread * Eigen::Vector3d(unit(rng), unit(rng), unit(rng));
+          Result<sim::Vector4> q = sim::ergonomic_posture(*grid, *arm, hand);
+          if (!q)
+            return fail(spec.name + ": workpiece " + std::to_string(w + 1) + ": " + q.error());
+          spec.q_target = *q;
+          spec.name += "_w" + std::to_string(w + 1);
+        }
+        for (sim::Method m : {sim::Method::Csef, sim::Method::Ptp}) {
+          Result<sim::TrialResult> r = sim::run_trial(*grid, spec, m);
+          if (!r) return fail(r.error());
+          const std::string file = spec.name + "_" + sim::to_string(m) + ".h5";
+          if (auto wr = write_log((dir / "trials" / file).string(), *r); !wr)
+            return fail(wr.error());
+          const sim::TrialLog& log = r->log;
+          for (std::size_t k = 0; k < log.ticks(); k += 20)
+            series << spec.name << "," << subject.name << "," << sim::to_string(m) << ","
+                   << log.time[k] << "," << log.surrogate[k] << "," << log.f_e[k] << ","
+                   << log.hand[k].x() << "," << log.hand[k].y() << "," << log.hand[k].z() << "\n";
+          r->summary.subject = subject.name + " (" + side + ")";
+          summaries.push_back(r->summary);
+          out << spec.name << " " << sim::to_string(m) << ": plan " << r->summary.plan_status
+              << ", mean RULA surrogate " << num(r->summary.mean_surrogate, 3) << ", peak force "
+              << num(r->summary.peak_force, 1) << " N, final hand error "
+              << num(1000 * r->summary.final_hand_error, 1) << " mm\n";
+        }
+      }
+    }
+  }
+
+  // Per-trial CSV.
+  std::ostringstream csv;
+  csv << "trial,subject,method,plan_status,ok,plan_duration_s,mean_rula_surrogate,mean_rula,"
+         "mean_f_e,rmse_q1,rmse_q2,rmse_q3,rmse_q4,effort_N2m2s,peak_force_N,max_torque_Nm,"
+         "max_torque_rate_Nm_s,final_hand_error_m,sim_time_s,wall_time_s\n";
+  double wall = 0, simulated = 0;
+  for (const auto& s : summaries) {
+    csv << s.name << "," << s.subject << "," << sim::to_string(s.method) << "," << s.plan_status
+        << "," << (s.ok ? 1 : 0) << "," << s.plan_duration << "," << s.mean_surrogate << ","
+        << s.mean_rula << "," << s.mean_f_e << "," << s.rmse(0) << "," << s.rmse(1) << ","
+        << s.rmse(2) << "," << s.rmse(3) << "," << s.effort << "," << s.peak_force << ","
+        << s.max_torque << "," << s.max_torque_rate << "," << s.final_hand_error << ","
+        << s.sim_time << "," << s.wall_time << "\n";
+    wall += s.wall_time;
+    simulated += s.sim_time;
+  }
+  if (auto w = write_text_file((dir / "summary.csv").string(), csv.str()); !w)
+    return fail(w.error());
+  if (auto w = write_text_file((dir / "series.csv").string(), series.str()); !w)
+    return fail(w.error());
+
+  // Table II-like Markdown: per subject (and arm), mean +- sd over its trials, per method.
+  std::ostringstream md;
+  md << "# " << c.scenario << " (" << summaries.size() / 2 << " trials x 2 methods)\n\n"
+     << "Mean +- sd over the trials. Score: time average of the continuous RULA surrogate over "
+        "the motion; reduction = (PTP - CSEF) / PTP of the mean scores. RMSE: planned vs "
+        "executed human joints (rad). Effort proxy: integral of the squared human joint "
+        "torques.\n\n"
+     << "| subject | method | score | RULA | f_e | RMSE q1 | RMSE q2 | RMSE q3 | RMSE q4 | effort "
+        "| peak force (N) | max tau (Nm) | max dtau/dt (Nm/s) |\n"
+     << "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
+  std::vector<std::string> order;
+  for (const auto& s : summaries)
+    if (std::find(order.begin(), order.end(), s.subject) == order.end()) order.push_back(s.subject);
+  std::ostringstream reductions;
+  reductions
+      << "\n| subject | score CSEF | score PTP | reduction vs PTP (%) |\n| --- | --- | --- | "
+         "--- |\n";
+  for (const std::string& subj : order) {
+    std::map<sim::Method, std::map<std::string, Stat>> st;
+    for (const auto& s : summaries) {
+      if (s.subject != subj) continue;
+      auto& m = st[s.method];
+      m["score"].v.push_back(s.mean_surrogate);
+      m["rula"].v.push_back(s.mean_rula);
+      m["f_e"].v.push_back(s.mean_f_e);
+      for (int j = 0; j < 4; ++j) m["rmse" + std::to_string(j)].v.push_back(s.rmse(j));
+      m["effort"].v.push_back(s.effort);
+      m["force"].v.push_back(s.peak_force);
+      m["tau"].v.push_back(s.max_torque);
+      m["rate"].v.push_back(s.max_torque_rate);
+    }
+    for (sim::Method m : {sim::Method::Csef, sim::Method::Ptp}) {
+      auto& x = st[m];
+      md << "| " << subj << " | " << sim::to_string(m) << " | " << x["score"].pm() << " | "
+         << x["rula"].pm() << " | " << x["f_e"].pm() << " | " << x["rmse0"].pm() << " | "
+         << x["rmse1"].pm() << " | " << x["rmse2"].pm() << " | " << x["rmse3"].pm() << " | "
+         << x["effort"].pm(1) << " | " << x["force"].pm(1) << " | " << x["tau"].pm(2) << " | "
+         << x["rate"].pm(0) << " |\n";
+    }
+    const double a = st[sim::Method::Csef]["score"].mean(),
+                 b = st[sim::Method::Ptp]["score"].mean();
+    reductions << "| " << subj << " | " << num(a, 3) << " | " << num(b, 3) << " | "
+               << num(b > 0 ? 100.0 * (b - a) / b : 0.0, 2) << " |\n";
+  }
+  md << reductions.str() << "\nSimulated " << num(simulated, 1) << " s in " << num(wall, 1)
+     << " s of wall time (real-time factor " << num(wall > 0 ? simulated / wall : 0.0, 1) << ").\n";
+  if (auto w = write_text_file((dir / "summary.md").string(), md.str()); !w) return fail(w.error());
+  out << reductions.str().substr(1) << "wrote " << (dir / "summary.md").string() << ", "
+      << (dir / "summary.csv").string() << ", " << summaries.size() << " logs in "
+      << (dir / "trials").string() << "\n";
+
+  if (!p.vm.count("no-figures")) {
+    Result<void> fig = run_figure_script(
+        "plot_sim.py",
+        {(dir / "summary.csv").string(), (dir / "series.csv").string(), dir.string()});
+    if (!fig) return fail("figures: " + fig.error() + " (use --no-figures to skip them)");
+    out << "figures: " << (dir / "sim_scores.png").string() << ", "
+        << (dir / "sim_rmse.png").string() << ", " << (dir / "sim_hand_paths.png").string() << "\n";
+  }
+  return kExitOk;
+}
+
+}  // namespace csef::cli

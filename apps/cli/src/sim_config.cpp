@@ -1,0 +1,187 @@
+#include "csef/cli/sim_config.hpp"
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <optional>
+#include <set>
+
+#include <boost/program_options.hpp>
+
+#include "csef/cli/parse.hpp"
+
+namespace csef::cli {
+namespace po = boost::program_options;
+
+namespace {
+
+const std::set<std::string> kKeys = {"simulation.scenario",
+                                     "simulation.seed",
+                                     "simulation.grid_points",
+                                     "simulation.lead_time",
+                                     "simulation.hold_time",
+                                     "guidance.target",
+                                     "drilling.point",
+                                     "drilling.spread",
+                                     "drilling.workpieces",
+                                     "human.stiffness",
+                                     "human.damping",
+                                     "human.intent_time_constant",
+                                     "grasp.stiffness",
+                                     "grasp.damping",
+                                     "robot.translational_stiffness",
+                                     "robot.rotational_stiffness",
+                                     "robot.filter",
+                                     "robot.seed",
+                                     "plant.substeps",
+                                     "plant.friction",
+                                     "ptp.max_hand_speed",
+                                     "csef.step",
+                                     "csef.max_joint_speed"};
+const std::set<std::string> kSubjectKeys = {"field", "body_mass", "shoulder", "yaw"};
+
+}  // namespace
+
+Result<SimConfig> load_sim_config(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) return make_error(path + ": cannot open config file");
+  SimConfig c;
+  c.path = path;
+  std::vector<std::pair<std::string, std::string>> entries;
+  try {
+    po::options_description none;
+    const po::parsed_options parsed = po::parse_config_file(in, none, /*allow_unregistered=*/true);
+    for (const po::option& o : parsed.options)
+      entries.emplace_back(o.string_key, o.value.empty() ? std::string() : o.value.front());
+  } catch (const po::error& e) {
+    return make_error(path + ": " + e.what());
+  }
+  std::map<std::string, std::string> values;
+  std::vector<std::string> subjects, starts;
+  auto remember = [](std::vector<std::string>& order, const std::string& name) {
+    if (std::find(order.begin(), order.end(), name) == order.end()) order.push_back(name);
+  };
+  for (const auto& [key, value] : entries) {
+    if (values.count(key)) return make_error(path + ": key '" + key + "' given more than once");
+    const std::size_t dot = key.rfind('.');
+    if (key.rfind("subject.", 0) == 0) {
+      const std::string name = key.substr(8, dot > 8 ? dot - 8 : 0), field = key.substr(dot + 1);
+      if (dot <= 8 || name.empty() || !kSubjectKeys.count(field))
+        return make_error(path + ": unknown key '" + key +
+                          "' (a subject has field, body_mass, shoulder, yaw)");
+      remember(subjects, name);
+    } else if (key.rfind("start.", 0) == 0) {
+      const std::string name = key.substr(6, dot > 6 ? dot - 6 : 0), field = key.substr(dot + 1);
+      if (dot <= 6 || name.empty() || field != "q")
+        return make_error(path + ": unknown key '" + key + "' (a start has q)");
+      remember(starts, name);
+    } else if (!kKeys.count(key)) {
+      return make_error(path + ": unknown key '" + key + "'");
+    }
+    values[key] = value;
+  }
+  auto bad = [&](const std::string& key, const std::string& why) {
+    return make_error(path + ": " + key + " = '" + std::string(trim(values.at(key))) + "': " + why);
+  };
+  auto real = [&](const std::string& key, double& out, double lo,
+                  bool open) -> std::optional<Error> {
+    if (!values.count(key)) return std::nullopt;
+    Result<double> v = parse_real(values.at(key));
+    if (!v) return bad(key, v.error());
+    if (open ? !(*v > lo) : !(*v >= lo))
+      return bad(key, std::string("must be ") + (open ? "> " : ">= ") + std::to_string(lo));
+    out = *v;
+    return std::nullopt;
+  };
+  auto vec = [&](const std::string& key, auto& out) -> std::optional<Error> {
+    if (!values.count(key)) return std::nullopt;
+    Result<std::vector<double>> v = parse_real_list(values.at(key));
+    if (!v) return bad(key, v.error());
+    if (static_cast<long>(v->size()) != out.size())
+      return bad(key, "needs " + std::to_string(out.size()) + " comma-separated numbers");
+    for (long i = 0; i < out.size(); ++i) out(i) = (*v)[static_cast<std::size_t>(i)];
+    return std::nullopt;
+  };
+  auto integer = [&](const std::string& key, auto& out, long long lo,
+                     long long hi) -> std::optional<Error> {
+    if (!values.count(key)) return std::nullopt;
+    Result<long long> v = parse_integer(values.at(key), lo, hi);
+    if (!v) return bad(key, v.error());
+    out = static_cast<std::remove_reference_t<decltype(out)>>(*v);
+    return std::nullopt;
+  };
+
+  if (values.count("simulation.scenario")) {
+    c.scenario = std::string(trim(values.at("simulation.scenario")));
+    if (c.scenario != "guidance" && c.scenario != "drilling")
+      return bad("simulation.scenario", "expected guidance or drilling");
+  }
+  sim::TrialSpec& b = c.base;
+  b.robot_seed << 0, -0.7853981633974483, 0, -2.356194490192345, 0, 1.5707963267948966,
+      0.7853981633974483;
+  bool friction = b.plant.friction;
+  for (auto e :
+       {integer("simulation.seed", c.seed, 0, 1ll << 62),
+        integer("simulation.grid_points", c.grid_points, 5, 61),
+        real("simulation.lead_time", b.lead_time, 0.0, false),
+        real("simulation.hold_time", b.hold_time, 0.0, false),
+        vec("guidance.target", c.target),
+        vec("drilling.point", c.drill_point),
+        real("drilling.spread", c.drill_spread, 0.0, false),
+        integer("drilling.workpieces", c.workpieces, 1, 1000),
+        real("human.stiffness", b.human.stiffness, 0.0, false),
+        real("human.damping", b.human.damping, 0.0, false),
+        real("human.intent_time_constant", b.plant.intent_time_constant, 0.0, false),
+        real("grasp.stiffness", b.plant.grasp.stiffness, 0.0, false),
+        real("grasp.damping", b.plant.grasp.damping, 0.0, false),
+        real("robot.translational_stiffness", b.impedance.translational_stiffness, 0.0, true),
+        real("robot.rotational_stiffness", b.impedance.rotational_stiffness, 0.0, true),
+        real("robot.filter", b.impedance.filter, 0.0, true),
+        vec("robot.seed", b.robot_seed),
+        integer("plant.substeps", b.plant.substeps, 1, 100),
+        real("ptp.max_hand_speed", b.ptp.max_hand_speed, 0.0, true),
+        real("csef.step", b.csef.potential.step, 0.0, true),
+        real("csef.max_joint_speed", b.csef.timing.max_joint_speed, 0.0, true)}) {
+    if (e) return *e;
+  }
+  if (b.impedance.filter > 1.0) return bad("robot.filter", "must be in (0, 1]");
+  if (values.count("plant.friction")) {
+    Result<bool> f = parse_bool(values.at("plant.friction"));
+    if (!f) return bad("plant.friction", f.error());
+    friction = *f;
+  }
+  b.plant.friction = friction;
+
+  const std::filesystem::path dir = std::filesystem::path(path).parent_path();
+  if (subjects.empty()) return make_error(path + ": no [subject.<name>] section");
+  for (const std::string& name : subjects) {
+    SimSubject s;
+    s.name = name;
+    const std::string k = "subject." + name + ".";
+    if (!values.count(k + "field"))
+      return make_error(path + ": missing " + k + "field (the subject's CSEF bake config)");
+    Result<BakeConfig> f =
+        load_bake_config((dir / std::string(trim(values.at(k + "field")))).string());
+    if (!f) return make_error(path + ": " + k + "field: " + f.error());
+    if (f->kind != "csef" || f->model != "upper_limb4")
+      return bad(k + "field", "needs a kind = csef, model = upper_limb4 bake config");
+    if (f->arms.size() != 1) return bad(k + "field", "needs a single arm (right or left)");
+    s.field = std::move(f.value());
+    for (auto e : {real(k + "body_mass", s.body_mass, 0.0, true), vec(k + "shoulder", s.shoulder),
+                   real(k + "yaw", s.yaw, -10.0, false)}) {
+      if (e) return *e;
+    }
+    c.subjects.push_back(std::move(s));
+  }
+  if (starts.empty()) return make_error(path + ": no [start.<name>] section");
+  for (const std::string& name : starts) {
+    SimStart s;
+    s.name = name;
+    if (auto e = vec("start." + name + ".q", s.q)) return *e;
+    c.starts.push_back(s);
+  }
+  return c;
+}
+
+}  // namespace csef::cli

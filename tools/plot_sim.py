@@ -1,0 +1,85 @@
+#!/usr/bin/env python3
+"""The figures of `csef simulate`, from its CSV files:
+sim_scores.png      RULA surrogate of the executed human posture over time, per trial;
+sim_rmse.png        RMSE between planned and executed human joints (mean +- sd per method);
+sim_hand_paths.png  3-D hand paths (robot base frame) of every trial and method.
+
+usage: plot_sim.py SUMMARY.csv SERIES.csv DIR"""
+import os
+import sys
+
+from csef_plot import fail, pyplot, read_csv
+
+STYLE = {"csef": dict(color="tab:red", ls="-", lw=1.6, label="CSEF planner"),
+         "ptp": dict(color="0.15", ls=":", lw=1.6, label="PTP (min-jerk line)")}
+
+
+def main():
+    if len(sys.argv) != 4:
+        fail(__doc__.strip().splitlines()[-1])
+    import numpy as np
+    plt = pyplot()
+    summary, series, out = read_csv(sys.argv[1]), read_csv(sys.argv[2]), sys.argv[3]
+    trials = list(dict.fromkeys(series["trial"]))
+    method = np.array(series["method"])
+    trial = np.array(series["trial"])
+
+    # Score over time.
+    n = len(trials)
+    cols = min(n, 3)
+    rows = (n + cols - 1) // cols
+    fig, axes = plt.subplots(rows, cols, figsize=(4.2 * cols, 2.8 * rows), squeeze=False)
+    for ax, name in zip(axes.flat, trials):
+        for m in ("ptp", "csef"):
+            sel = (trial == name) & (method == m)
+            if sel.any():
+                ax.plot(series["time"][sel], series["surrogate"][sel], **STYLE[m])
+        ax.set_title(name, fontsize=9)
+        ax.set_xlabel("time (s)")
+        ax.set_ylabel("RULA surrogate")
+    for ax in list(axes.flat)[n:]:
+        ax.axis("off")
+    axes.flat[0].legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "sim_scores.png"), dpi=110)
+    plt.close(fig)
+
+    # RMSE bars.
+    fig, ax = plt.subplots(figsize=(6.4, 3.6))
+    sm = np.array(summary["method"])
+    for i, m in enumerate(("csef", "ptp")):
+        sel = sm == m
+        mean = [np.mean(summary["rmse_q%d" % j][sel]) for j in range(1, 5)]
+        sd = [np.std(summary["rmse_q%d" % j][sel]) for j in range(1, 5)]
+        ax.bar(np.arange(4) + (i - 0.5) * 0.38, mean, 0.38, yerr=sd, capsize=3,
+               color=STYLE[m]["color"], alpha=0.8, label=STYLE[m]["label"])
+    ax.set_xticks(range(4))
+    ax.set_xticklabels(["q1 abduction", "q2 flexion", "q3 rotation", "q4 elbow"])
+    ax.set_ylabel("RMSE planned vs executed (rad)")
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "sim_rmse.png"), dpi=110)
+    plt.close(fig)
+
+    # 3-D hand paths.
+    fig = plt.figure(figsize=(6.4, 5.6))
+    ax = fig.add_subplot(projection="3d")
+    for name in trials:
+        for m in ("ptp", "csef"):
+            sel = (trial == name) & (method == m)
+            if sel.any():
+                st = dict(STYLE[m])
+                if name != trials[0]:
+                    st.pop("label")
+                ax.plot(series["hand_x"][sel], series["hand_y"][sel], series["hand_z"][sel], **st)
+    ax.set_xlabel("x (m)")
+    ax.set_ylabel("y (m)")
+    ax.set_zlabel("z (m)")
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "sim_hand_paths.png"), dpi=110)
+    plt.close(fig)
+
+
+if __name__ == "__main__":
+    main()
