@@ -1,2 +1,5 @@
 csef_add_test(cli_tests SOURCES test_parse.cpp test_config.cpp test_commands.cpp test_assessor.cpp test_tsef_cli.cpp LIBS csef_cli)
 csef_add_test(plan_cli_tests SOURCES test_plan_cli.cpp LIBS csef_cli)
+if(CSEF_BUILD_SIM)
+  csef_add_test(simulate_cli_tests SOURCES test_simulate_cli.cpp LIBS csef_cli)
+endif()

@@ -1,0 +1,67 @@
+// csef simulate: a one-trial scenario end to end (logs, summary), the shipped configs parse,
+// and bad configs give one clear line and exit 2 without output.
+#include <catch2/catch.hpp>
+
+#include "cli_harness.hpp"
+#include "csef/cli/sim_config.hpp"
+
+using namespace csef;
+
+namespace {
+std::string tiny_config(const std::filesystem::path& dir, const std::string& extra = "") {
+  return test::write_text(dir / "sim.ini",
+                          "[simulation]\nscenario = guidance\ngrid_points = 9\n"
+                          "[subject.S1]\nfield = " +
+                              test::source_path("configs/s1_guidance.ini") +
+                              "\n[start.a]\nq = 0.4, 0.6, 0.2, -0.2\n" + extra);
+}
+}  // namespace
+
+TEST_CASE("csef simulate runs a one-trial guidance scenario", "[sim][cli]") {
+  const auto dir = test::scratch_dir("simulate_tiny");
+  // Relative field paths resolve against the config's folder; an absolute one is kept.
+  const test::Run r = test::csef_run(
+      {"simulate", tiny_config(dir), "--out", (dir / "out").string(), "--no-figures"});
+  INFO(r.err);
+  REQUIRE(r.code == 0);
+  CHECK(std::filesystem::exists(dir / "out/trials/S1_a_csef.h5"));
+  CHECK(std::filesystem::exists(dir / "out/trials/S1_a_ptp.h5"));
+  std::ifstream csv(dir / "out/summary.csv");
+  std::stringstream text;
+  text << csv.rdbuf();
+  CHECK(test::line_count(text.str()) == 3);  // header + two methods
+  CHECK(r.out.find("reduction vs PTP") != std::string::npos);
+}
+
+TEST_CASE("Shipped simulation configs parse", "[sim][cli]") {
+  for (const char* name : {"configs/sim_guidance.ini", "configs/sim_drilling.ini"}) {
+    auto c = cli::load_sim_config(test::source_path(name));
+    INFO(c.error());
+    REQUIRE(c.ok());
+    CHECK(c->subjects.size() == 3);
+    CHECK(c->starts.size() == 3);
+  }
+}
+
+TEST_CASE("Bad simulation configs: one line, exit 2, nothing written", "[sim][cli]") {
+  const auto dir = test::scratch_dir("simulate_bad");
+  const std::pair<std::string, std::string> cases[] = {
+      {"[human]\nstiffnes = 3\n", "unknown key 'human.stiffnes'"},
+      {"[grasp]\nstiffness = -1\n", "grasp.stiffness = '-1': must be >= 0"},
+      {"[robot]\nseed = 1, 2\n", "robot.seed = '1, 2': needs 7 comma-separated numbers"},
+      {"[robot]\nfilter = 2\n", "robot.filter = '2': must be in (0, 1]"},
+  };
+  for (const auto& [extra, message] : cases) {
+    const auto out = dir / "out";
+    const test::Run r =
+        test::csef_run({"simulate", tiny_config(dir, extra), "--out", out.string()});
+    INFO(r.err);
+    CHECK(r.code == 2);
+    CHECK(test::line_count(r.err) == 1);
+    CHECK(r.err.find(message) != std::string::npos);
+    CHECK_FALSE(std::filesystem::exists(out));
+  }
+  const test::Run missing = test::csef_run({"simulate", (dir / "none.ini").string(), "--out", "x"});
+  CHECK(missing.code == 2);
+  CHECK(missing.err.find("cannot open config file") != std::string::npos);
+}
