@@ -30,7 +30,7 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 
 // Franka's modified (Craig) DH table: a (m), d (m), alpha (rad) of joints 1..7 and the
-// flange (docs/conventions.md, Panda).
+// flange (docs/simulation.md, section 1).
 struct Dh {
   double a, d, alpha;
 };

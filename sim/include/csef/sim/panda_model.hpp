@@ -3,7 +3,7 @@
 //
 // The chain follows Franka's modified (Craig) DH table; the link masses, centres of mass
 // and inertias and the joint friction model are the identified ones of Gaz et al. 2019
-// (docs/conventions.md, Panda). KDL types stay in the source file: this header is Eigen only.
+// (docs/simulation.md, section 1). KDL types stay in the source file: this header is Eigen only.
 //
 // Not thread-safe: the KDL solvers keep scratch space, so one model serves one thread.
 // Every call allocates nothing after create() (KDL's scratch arrays are sized there).
