@@ -8,11 +8,22 @@
 #include "csef/fields/models/upper_limb4/ik_swivel.hpp"
 #include "csef/fields/rula_score.hpp"
 #include "csef/fields/rula_surrogate.hpp"
+#include "csef/robot/ergonomic_controller.hpp"
 #include "csef/robot/hand_to_robot.hpp"
 
 namespace csef::sim {
 
-const char* to_string(Method m) noexcept { return m == Method::Csef ? "csef" : "ptp"; }
+const char* to_string(Method m) noexcept {
+  switch (m) {
+    case Method::Csef:
+      return "csef";
+    case Method::Ptp:
+      return "ptp";
+    case Method::CsefOnline:
+      return "csef_online";
+  }
+  return "unknown";
+}
 
 namespace {
 
@@ -63,20 +74,23 @@ Result<TrialResult> run_trial(const runtime::Grid<4>& field, const TrialSpec& sp
   s.subject = spec.subject;
   s.method = method;
 
-  // 1. The plan of the human posture.
-  const Eigen::Vector3d p0 = Eigen::Vector3d::Zero();  // task frame = shoulder frame
-  const planner::Plan plan =
-      method == Method::Csef
-          ? planner::plan_to_posture(field, arm, p0, spec.q_start, spec.q_target, spec.csef)
-          : planner::plan_ptp(field, arm, p0, spec.q_start, arm.fk(spec.q_target), spec.ptp);
-  s.plan_status = planner::to_string(plan.status);
-  if (plan.size() < 1)
-    return make_error(spec.name + ": " + to_string(method) + " planner: " + plan.message);
-  for (std::size_t k = 0; k < plan.size(); ++k) {
-    r.plan.push_back(plan.q[k].head<4>());
-    r.plan_time.push_back(plan.time.size() == plan.size() ? plan.time[k] : 0.0);
+  // 1. The plan of the human posture (the online mode has none: its references are logged).
+  const bool online = method == Method::CsefOnline;
+  if (!online) {
+    const Eigen::Vector3d p0 = Eigen::Vector3d::Zero();  // task frame = shoulder frame
+    const planner::Plan plan =
+        method == Method::Csef
+            ? planner::plan_to_posture(field, arm, p0, spec.q_start, spec.q_target, spec.csef)
+            : planner::plan_ptp(field, arm, p0, spec.q_start, arm.fk(spec.q_target), spec.ptp);
+    s.plan_status = planner::to_string(plan.status);
+    if (plan.size() < 1)
+      return make_error(spec.name + ": " + to_string(method) + " planner: " + plan.message);
+    for (std::size_t k = 0; k < plan.size(); ++k) {
+      r.plan.push_back(plan.q[k].head<4>());
+      r.plan_time.push_back(plan.time.size() == plan.size() ? plan.time[k] : 0.0);
+    }
+    s.plan_duration = r.plan_time.back();
   }
-  s.plan_duration = r.plan_time.back();
 
   // 2. The robot at the start hand, the human holding its handle.
   Result<PandaModel> model = PandaModel::create();
@@ -100,10 +114,28 @@ Result<TrialResult> run_trial(const runtime::Grid<4>& field, const TrialSpec& sp
   ctrl->start(state);
   const robot::HandToRobot mapping =
       robot::HandToRobot::calibrate(spec.world_from_shoulder, arm.fk(spec.q_start), state.O_T_EE);
+  // The online mode: the field-driven controller owns its own impedance controller.
+  using Ergonomic = robot::ErgonomicController<fields::UpperLimb4>;
+  std::optional<Ergonomic> ergo;
+  if (online) {
+    robot::ErgonomicOptions eo;
+    eo.impedance = spec.impedance;
+    eo.online.potential = spec.csef.potential;
+    eo.online.potential.step = spec.online_step;
+    eo.online.tol_rad = spec.online_tol;
+    eo.mapping = robot::HandToRobot(spec.world_from_shoulder, Eigen::Isometry3d::Identity());
+    Result<Ergonomic> e = Ergonomic::create(field, arm, eo);
+    if (!e) return with_context(spec.name, e);
+    ergo.emplace(std::move(*e));
+    ergo->start(state, spec.q_start);
+    ergo->set_human_target(spec.q_target);
+    s.plan_duration = spec.online_timeout;  // until reached, below
+    s.plan_status = "max_iterations";
+  }
 
   // 3. The loop: reference from the plan, impedance law, plant.
   const double dt = spec.plant.control_period;
-  const double t_end = spec.lead_time + s.plan_duration + spec.hold_time;
+  const double t_end = spec.lead_time + s.plan_duration + spec.hold_time;  // online: the timeout
   const auto ticks = static_cast<std::size_t>(std::ceil(t_end / dt));
   TrialLog& log = r.log;
   std::size_t cursor = 0;
@@ -111,16 +143,38 @@ Result<TrialResult> run_trial(const runtime::Grid<4>& field, const TrialSpec& sp
   double score_time = 0.0;
   Vector4 sq_err = Vector4::Zero();
   s.ok = true;
+  double reached_at = -1.0;
   for (std::size_t k = 0; k < ticks; ++k) {
     const double t = static_cast<double>(k) * dt;
     const double t_plan = t - spec.lead_time;
-    const Vector4 q_plan = plan_at(r.plan, r.plan_time, t_plan, cursor);
-    const robot::CartesianPose ref = mapping.reference(arm.fk(q_plan));
-    ctrl->set_target(ref);
+    if (online && reached_at >= 0.0 && t_plan > reached_at + spec.hold_time) break;
     state = plant->panda_state();
-    const robot::ControlOutput out = ctrl->update(state);
     const PlantState& ps = plant->state();
     const Vector4 qh = ps.q_human;
+    Vector4 q_plan;
+    robot::CartesianPose ref;
+    robot::ControlOutput out;
+    if (online) {
+      // Before the lead ends the planner holds the start (the ramp is still running).
+      if (t_plan < 0.0)
+        ergo->set_human_target(spec.q_start);
+      else
+        ergo->set_human_target(spec.q_target);
+      const Ergonomic::Output o = ergo->update(state, qh);
+      q_plan = o.step.q_ref;
+      ref = o.robot_reference;
+      out = o.control;
+      if (t_plan >= 0.0 && reached_at < 0.0 && o.step.status == planner::OnlineStatus::Reached) {
+        reached_at = t_plan;
+        s.plan_duration = t_plan;
+        s.plan_status = "reached";
+      }
+    } else {
+      q_plan = plan_at(r.plan, r.plan_time, t_plan, cursor);
+      ref = mapping.reference(arm.fk(q_plan));
+      ctrl->set_target(ref);
+      out = ctrl->update(state);
+    }
 
     auto sur = fields::rula_surrogate(arm, qh);
     auto rula = fields::rula_score(arm, qh);
@@ -140,7 +194,7 @@ Result<TrialResult> run_trial(const runtime::Grid<4>& field, const TrialSpec& sp
     log.force.push_back(state.external_wrench.head<3>());
 
     // The measures over the motion, t_plan in [0, T].
-    if (t_plan >= 0.0 && t_plan <= s.plan_duration) {
+    if (t_plan >= 0.0 && (online ? reached_at < 0.0 : t_plan <= s.plan_duration)) {
       score_time += dt;
       s.mean_surrogate += dt * log.surrogate.back();
       s.mean_rula += dt * log.rula.back();

@@ -24,6 +24,7 @@ sim::TrialSpec guidance_spec(const fields::UpperLimb4& arm) {
   spec.world_from_shoulder.linear() =
       Eigen::AngleAxisd(kPi, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   spec.robot_seed << 0, -kPi / 4, 0, -3 * kPi / 4, 0, kPi / 2, kPi / 4;
+  spec.online_timeout = 3.0;  // the online mode is checked for safety only (below)
   return spec;
 }
 }  // namespace
@@ -33,7 +34,7 @@ TEST_CASE("Guidance trial: CSEF and PTP plans executed in closed loop", "[sim][t
   const runtime::Grid<4> grid =
       test::sample_grid<4>(fields::paper_upper_limb4_csef(), arm.info().lower, arm.info().upper, 9);
   const sim::TrialSpec spec = guidance_spec(arm);
-  for (sim::Method m : {sim::Method::Csef, sim::Method::Ptp}) {
+  for (sim::Method m : {sim::Method::Csef, sim::Method::Ptp, sim::Method::CsefOnline}) {
     auto r = sim::run_trial(grid, spec, m);
     REQUIRE(r.ok());
     const sim::TrialSummary& s = r->summary;
@@ -44,11 +45,14 @@ TEST_CASE("Guidance trial: CSEF and PTP plans executed in closed loop", "[sim][t
                            << s.max_torque_rate << ", wall " << s.wall_time << " s for "
                            << s.sim_time << " s");
     CHECK(s.ok);
-    CHECK(s.plan_status == "reached");
-    CHECK(r->plan.front() == spec.q_start);
+    CHECK(r->log.ticks() > 1000);
     CHECK(s.max_torque <= 87.0);
     CHECK(s.max_torque_rate <= 1000.0 * (1 + 1e-9));
+    // The online mode replans one step (1 mrad) ahead of the measured posture, so against a
+    // passive follower its pull is tiny (docs/simulation.md): only its safety is checked.
+    if (m == sim::Method::CsefOnline) continue;
+    CHECK(s.plan_status == "reached");
+    CHECK(r->plan.front() == spec.q_start);
     CHECK(s.final_hand_error < 0.02);
-    CHECK(r->log.ticks() > 1000);
   }
 }

@@ -18,8 +18,11 @@
 
 namespace csef::sim {
 
-enum class Method { Csef = 0, Ptp = 1 };
-/// "csef", "ptp".
+/// Csef: the CSEF planner's path as the reference; Ptp: the PTP baseline's; CsefOnline: no
+/// path, the field-driven controller (robot::ErgonomicController) steps the online planner
+/// from the measured human posture every tick.
+enum class Method { Csef = 0, Ptp = 1, CsefOnline = 2 };
+/// "csef", "ptp", "csef_online".
 const char* to_string(Method m) noexcept;
 
 struct TrialSpec {
@@ -40,6 +43,12 @@ struct TrialSpec {
   planner::PtpOptions ptp;            ///< PTP baseline
   double lead_time = 0.6;             ///< s at rest before the reference moves (the stiffness ramp)
   double hold_time = 1.5;             ///< s the final reference is held after the plan ends
+  /// CsefOnline: the online planner's step per tick (rad); |q_human - q_target| (rad) at which
+  /// the target counts as reached -- looser than a plan's, as the robot holds only the hand
+  /// and the elbow swivel is the human's; the longest run (s, after the lead).
+  double online_step = 0.001;
+  double online_tol = 0.05;
+  double online_timeout = 8.0;
 };
 
 /// Per-tick log (all vectors have ticks() entries).
