@@ -135,7 +135,7 @@ Result<TrialResult> run_trial(const runtime::Grid<4>& field, const TrialSpec& sp
 
   // 3. The loop: reference from the plan, impedance law, plant.
   const double dt = spec.plant.control_period;
-  const double t_end = spec.lead_time + s.plan_duration + spec.hold_time;  // online: the timeout
+  const double t_end = spec.start_delay + s.plan_duration + spec.hold_time;  // online: the timeout
   const auto ticks = static_cast<std::size_t>(std::ceil(t_end / dt));
   TrialLog& log = r.log;
   std::size_t cursor = 0;
@@ -146,7 +146,7 @@ Result<TrialResult> run_trial(const runtime::Grid<4>& field, const TrialSpec& sp
   double reached_at = -1.0;
   for (std::size_t k = 0; k < ticks; ++k) {
     const double t = static_cast<double>(k) * dt;
-    const double t_plan = t - spec.lead_time;
+    const double t_plan = t - spec.start_delay;
     if (online && reached_at >= 0.0 && t_plan > reached_at + spec.hold_time) break;
     state = plant->panda_state();
     const PlantState& ps = plant->state();
@@ -155,7 +155,7 @@ Result<TrialResult> run_trial(const runtime::Grid<4>& field, const TrialSpec& sp
     robot::CartesianPose ref;
     robot::ControlOutput out;
     if (online) {
-      // Before the lead ends the planner holds the start (the ramp is still running).
+      // Before the start delay ends the planner holds the start (the ramp is still running).
       if (t_plan < 0.0)
         ergo->set_human_target(spec.q_start);
       else

@@ -19,7 +19,7 @@ namespace {
 const std::set<std::string> kKeys = {"simulation.scenario",
                                      "simulation.seed",
                                      "simulation.grid_points",
-                                     "simulation.lead_time",
+                                     "simulation.start_delay",
                                      "simulation.hold_time",
                                      "guidance.target",
                                      "drilling.point",
@@ -124,7 +124,7 @@ Result<SimConfig> load_sim_config(const std::string& path) {
   for (auto e :
        {integer("simulation.seed", c.seed, 0, 1ll << 62),
         integer("simulation.grid_points", c.grid_points, 5, 61),
-        real("simulation.lead_time", b.lead_time, 0.0, false),
+        real("simulation.start_delay", b.start_delay, 0.0, false),
         real("simulation.hold_time", b.hold_time, 0.0, false),
         vec("guidance.target", c.target),
         vec("drilling.point", c.drill_point),

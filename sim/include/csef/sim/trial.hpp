@@ -41,11 +41,11 @@ struct TrialSpec {
   robot::ImpedanceOptions impedance;  ///< the controller
   planner::Case2Options csef;         ///< CSEF planner (potential walk to q_target)
   planner::PtpOptions ptp;            ///< PTP baseline
-  double lead_time = 0.6;             ///< s at rest before the reference moves (the stiffness ramp)
+  double start_delay = 0.6;           ///< s at rest before the reference moves (the stiffness ramp)
   double hold_time = 1.5;             ///< s the final reference is held after the plan ends
   /// CsefOnline: the online planner's step per tick (rad); |q_human - q_target| (rad) at which
   /// the target counts as reached -- looser than a plan's, as the robot holds only the hand
-  /// and the elbow swivel is the human's; the longest run (s, after the lead).
+  /// and the elbow swivel is the human's; the longest run (s, after the start delay).
   double online_step = 0.001;
   double online_tol = 0.05;
   double online_timeout = 8.0;
