@@ -45,8 +45,10 @@ Result<Vector4> ergonomic_posture(const runtime::Grid<4>& field, const fields::U
                                   const Eigen::Vector3d& hand) {
   const fields::SwivelFamily family(arm, hand);
   if (!family.reachable()) return make_error("ergonomic posture: the hand target is out of reach");
+  // Least f_e first; inside Omega (f_e = 0 on a whole set of postures) the lower RULA
+  // surrogate breaks the tie, so the target is not an arbitrary point of the region.
   constexpr int kSamples = 720;
-  double best = INFINITY;
+  double best = INFINITY, best_score = INFINITY;
   Vector4 q_best = Vector4::Zero();
   const Vector4 lo = arm.info().lower.head<4>(), hi = arm.info().upper.head<4>();
   for (int branch = 0; branch < 2; ++branch)
@@ -54,8 +56,12 @@ Result<Vector4> ergonomic_posture(const runtime::Grid<4>& field, const fields::U
       const Vector4 q = family.joints(branch, 2 * std::numbers::pi * i / kSamples);
       if ((q.array() < lo.array()).any() || (q.array() > hi.array()).any()) continue;
       const double v = field.sample(q).value;
-      if (v < best) {
-        best = v;
+      if (v > best + 1e-9) continue;
+      const auto sur = fields::rula_surrogate(arm, q);
+      const double score = sur ? sur->value : INFINITY;
+      if (v < best - 1e-9 || score < best_score) {
+        best = std::min(best, v);
+        best_score = score;
         q_best = q;
       }
     }

@@ -92,8 +92,9 @@ struct TrialResult {
 /// Errors (one line): the robot cannot reach the start hand, the planner fails outright.
 Result<TrialResult> run_trial(const runtime::Grid<4>& field, const TrialSpec& spec, Method method);
 
-/// The posture of least baked f_e whose hand is at `hand` (m, shoulder frame), over the
-/// swivel circle of both Euler branches within the limits; error when none is feasible.
+/// The posture of least baked f_e whose hand is at `hand` (m, shoulder frame), ties (inside
+/// Omega f_e = 0) broken by the lower RULA surrogate, over 720 swivel angles of both Euler
+/// branches within the limits; error when none is feasible.
 Result<Vector4> ergonomic_posture(const runtime::Grid<4>& field, const fields::UpperLimb4& arm,
                                   const Eigen::Vector3d& hand);
 
