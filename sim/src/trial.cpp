@@ -129,6 +129,7 @@ Result<TrialResult> run_trial(const runtime::Grid<4>& field, const TrialSpec& sp
     eo.online.potential = spec.csef.potential;
     eo.online.potential.step = spec.online_step;
     eo.online.tol_rad = spec.online_tol;
+    eo.max_lead_rad = spec.online_max_ahead;
     eo.mapping = robot::HandToRobot(spec.world_from_shoulder, Eigen::Isometry3d::Identity());
     Result<Ergonomic> e = Ergonomic::create(field, arm, eo);
     if (!e) return with_context(spec.name, e);

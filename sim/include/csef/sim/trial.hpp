@@ -49,6 +49,9 @@ struct TrialSpec {
   double online_step = 0.001;
   double online_tol = 0.05;
   double online_timeout = 8.0;
+  /// How far the online reference may run ahead of the measured posture (rad,
+  /// robot::ErgonomicOptions::max_lead_rad); 0: one step ahead.
+  double online_max_ahead = 0.15;
 };
 
 /// Per-tick log (all vectors have ticks() entries).
