@@ -30,6 +30,8 @@ cmake_dependent_option(CSEF_BUILD_PLANNER "Build csef::planner (needs fields and
                        "CSEF_BUILD_FIELDS" OFF)
 cmake_dependent_option(CSEF_BUILD_ROBOT "Build csef::robot (impedance controller, references; needs planner)"
                        ON "CSEF_BUILD_PLANNER" OFF)
+cmake_dependent_option(CSEF_BUILD_SIM "Build csef::sim (closed-loop Panda simulation; needs robot and Orocos KDL)"
+                       ON "CSEF_BUILD_ROBOT" OFF)
 cmake_dependent_option(CSEF_BUILD_APPS "Build the csef tool (needs baker, formats, planner, Boost)"
                        ON "CSEF_BUILD_BAKER;CSEF_BUILD_FORMATS;CSEF_BUILD_PLANNER" OFF)
 cmake_dependent_option(CSEF_BUILD_PYTHON
@@ -73,7 +75,7 @@ if(CSEF_BUILD_APPS OR CSEF_BUILD_PYTHON)
   find_package(Boost 1.74 REQUIRED COMPONENTS program_options)  # csef::config's INI parser
 endif()
 set(_parts runtime)
-foreach(_part FIELDS BAKER FORMATS PLANNER ROBOT APPS PYTHON TESTS BENCH EXAMPLES)
+foreach(_part FIELDS BAKER FORMATS PLANNER ROBOT SIM APPS PYTHON TESTS BENCH EXAMPLES)
   if(CSEF_BUILD_${_part})
     string(TOLOWER ${_part} _name)
     list(APPEND _parts ${_name})
@@ -123,6 +125,9 @@ if(CSEF_BUILD_APPS OR CSEF_BUILD_PYTHON)
 endif()
 if(CSEF_BUILD_ROBOT)
   add_subdirectory(robot)
+endif()
+if(CSEF_BUILD_SIM)
+  add_subdirectory(sim)
 endif()
 if(CSEF_BUILD_APPS)
   add_subdirectory(apps)

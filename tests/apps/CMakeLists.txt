@@ -7,3 +7,6 @@ target_include_directories(hardening_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/app
 foreach(t cli_tests plan_cli_tests hardening_cli_tests)
   target_compile_definitions(${t} PRIVATE CSEF_SANITIZED=$<BOOL:${CSEF_SANITIZE}>)
 endforeach()
+if(CSEF_BUILD_SIM)
+  csef_add_test(simulate_cli_tests SOURCES test_simulate_cli.cpp LIBS csef_cli)
+endif()
