@@ -55,11 +55,13 @@ def test_axes_metadata_and_layers_match_the_file(fields):
             assert (axis.min, axis.max) == (coords[0], coords[-1])
             np.testing.assert_allclose(axis.nodes, coords, rtol=0, atol=4 * np.finfo(float).eps)
             assert axis.units == "rad" and axis.count == 9
-            assert axis.units == h[axis.name].attrs["units"]
+            assert axis.units == text(h[axis.name].attrs["units"])
         np.testing.assert_array_equal(f.values, h["value"][()])
         np.testing.assert_array_equal(f.layer("gradient"), h["gradient"][()])
         for key, value in f.metadata.items():
             stored = h.attrs[key]
+            if isinstance(stored, bytes):
+                stored = text(stored)
             if isinstance(value, list):
                 assert list(stored) == value
             else:
@@ -67,6 +69,11 @@ def test_axes_metadata_and_layers_match_the_file(fields):
     assert f.metadata["model"] == "upper_limb4"
     assert f.q_star is None and f.reachable is None
     assert f.layer_names == ["value", "gradient"]
+
+
+def text(attribute):
+    """Schema 2 stores fixed-length strings (no global heap); h5py reads them as bytes."""
+    return attribute.decode() if isinstance(attribute, bytes) else attribute
 
 
 def test_tsef_layers(fields):

@@ -58,5 +58,5 @@ def test_left_arm_and_bad_input():
         csef.rula.score([0, 0, float("nan"), 0])
     with pytest.raises(csef.Error, match="field.model is planar2, not upper_limb4"):
         csef.rula.score([0, 0, 0, 0], subject=str(SOURCE / "configs/paper_2dof.ini"))
-    with pytest.raises(csef.Error, match="cannot open config file"):
+    with pytest.raises(csef.Error, match="/nonexistent.ini: no such file"):
         csef.rula.score([0, 0, 0, 0], subject="/nonexistent.ini")
