@@ -63,5 +63,10 @@ TEST_CASE("Bad simulation configs: one line, exit 2, nothing written", "[sim][cl
   }
   const test::Run missing = test::csef_run({"simulate", (dir / "none.ini").string(), "--out", "x"});
   CHECK(missing.code == 2);
-  CHECK(missing.err.find("cannot open config file") != std::string::npos);
+  CHECK(missing.err.find("none.ini: no such file") != std::string::npos);
+  // A directory (like a FIFO or a device) is refused by name, never read.
+  const test::Run directory = test::csef_run({"simulate", dir.string(), "--out", "x"});
+  CHECK(directory.code == 2);
+  CHECK(test::line_count(directory.err) == 1);
+  CHECK(directory.err.find("not a regular file") != std::string::npos);
 }

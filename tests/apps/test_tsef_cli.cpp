@@ -8,6 +8,9 @@
 #include "cli_harness.hpp"
 #include "csef/cli/bake_config.hpp"
 #include "csef/cli/experiment_config.hpp"
+#ifdef CSEF_HAVE_SIM
+#include "csef/cli/sim_config.hpp"
+#endif
 #include "csef/formats/hdf5_io.hpp"
 #include "csef/formats/octomap_io.hpp"
 
@@ -152,11 +155,23 @@ TEST_CASE("every config in configs/ loads") {
   int n = 0;
   for (const auto& entry : std::filesystem::directory_iterator(source_path("configs"))) {
     if (entry.path().extension() != ".ini") continue;
-    // A bake config, or an experiment config (csef plan/experiment) naming two bake configs.
+    // A bake config, an experiment config (csef plan/experiment) naming two bake configs, or
+    // a simulation config (csef simulate).
     auto c = cli::load_bake_config(entry.path().string());
     auto e = cli::load_experiment_config(entry.path().string());
-    INFO(entry.path() << ": " << c.error() << " / " << e.error());
-    CHECK((c.ok() || e.ok()));
+    bool loads = c.ok() || e.ok();
+    std::string why = c.error() + " / " + e.error();
+    if (entry.path().filename().string().rfind("sim_", 0) == 0) {
+#ifdef CSEF_HAVE_SIM
+      auto s = cli::load_sim_config(entry.path().string());
+      loads = loads || s.ok();
+      why += " / " + s.error();
+#else
+      continue;  // csef simulate is not built
+#endif
+    }
+    INFO(entry.path() << ": " << why);
+    CHECK(loads);
     ++n;
   }
   CHECK(n >= 13);

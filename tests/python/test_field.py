@@ -63,7 +63,7 @@ def test_axes_metadata_and_layers_match_the_file(fields):
             if isinstance(stored, bytes):
                 stored = text(stored)
             if isinstance(value, list):
-                assert list(stored) == value
+                assert [text(x) for x in stored] == value
             else:
                 assert stored == value
     assert f.metadata["model"] == "upper_limb4"

@@ -6,10 +6,12 @@
 #include <map>
 #include <optional>
 #include <set>
+#include <sstream>
 
 #include <boost/program_options.hpp>
 
 #include "csef/cli/parse.hpp"
+#include "csef/config/text_file.hpp"
 
 namespace csef::cli {
 namespace po = boost::program_options;
@@ -44,8 +46,10 @@ const std::set<std::string> kSubjectKeys = {"field", "body_mass", "shoulder", "y
 }  // namespace
 
 Result<SimConfig> load_sim_config(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) return make_error(path + ": cannot open config file");
+  // Regular files of bounded size only, as every config (csef/config/text_file.hpp).
+  Result<std::string> text = config::read_config_text(path);
+  if (!text) return make_error(text.error());
+  std::istringstream in(text.value());
   SimConfig c;
   c.path = path;
   std::vector<std::pair<std::string, std::string>> entries;
