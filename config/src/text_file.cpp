@@ -2,6 +2,9 @@
 
 #include <fstream>
 #include <iterator>
+#include <sstream>
+
+#include <boost/program_options.hpp>
 
 #include "csef/formats/input_file.hpp"
 
@@ -29,6 +32,24 @@ Result<std::string> read_config_text(const std::string& path) {
     start = i + 1;
   }
   return text;
+}
+
+Result<std::vector<std::pair<std::string, std::string>>> read_config_entries(
+    const std::string& path) {
+  namespace po = boost::program_options;
+  Result<std::string> text = read_config_text(path);
+  if (!text) return make_error(text.error());
+  std::istringstream in(text.value());
+  std::vector<std::pair<std::string, std::string>> entries;
+  try {
+    po::options_description none;
+    const po::parsed_options parsed = po::parse_config_file(in, none, /*allow_unregistered=*/true);
+    for (const po::option& o : parsed.options)
+      entries.emplace_back(o.string_key, o.value.empty() ? std::string() : o.value.front());
+  } catch (const po::error& e) {
+    return make_error(path + ": " + e.what());
+  }
+  return entries;
 }
 
 std::string quote_for_error(const std::string& text) {

@@ -9,13 +9,11 @@
 #include <sstream>
 #include <type_traits>
 
-#include <boost/program_options.hpp>
 
 #include "csef/config/text_file.hpp"
 #include "csef/cli/parse.hpp"
 
 namespace csef::cli {
-namespace po = boost::program_options;
 
 namespace {
 
@@ -61,20 +59,12 @@ std::string mismatch(const BakeConfig& a, const BakeConfig& b) {
 }  // namespace
 
 Result<ExperimentConfig> load_experiment_config(const std::string& path) {
-  Result<std::string> text = config::read_config_text(path);
-  if (!text) return make_error(text.error());
-  std::istringstream in(text.value());
+  // Regular files of bounded size only, as every config (csef/config/text_file.hpp).
+  Result<std::vector<std::pair<std::string, std::string>>> read = config::read_config_entries(path);
+  if (!read) return make_error(read.error());
+  const std::vector<std::pair<std::string, std::string>>& entries = read.value();
   ExperimentConfig c;
   c.path = path;
-  std::vector<std::pair<std::string, std::string>> entries;
-  try {
-    po::options_description none;
-    const po::parsed_options parsed = po::parse_config_file(in, none, /*allow_unregistered=*/true);
-    for (const po::option& o : parsed.options)
-      entries.emplace_back(o.string_key, o.value.empty() ? std::string() : o.value.front());
-  } catch (const po::error& e) {
-    return make_error(path + ": " + e.what());
-  }
   std::map<std::string, std::string> values;
   std::vector<std::string> case_order;
   for (const auto& [key, value] : entries) {

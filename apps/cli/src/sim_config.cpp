@@ -8,13 +8,11 @@
 #include <set>
 #include <sstream>
 
-#include <boost/program_options.hpp>
 
 #include "csef/cli/parse.hpp"
 #include "csef/config/text_file.hpp"
 
 namespace csef::cli {
-namespace po = boost::program_options;
 
 namespace {
 
@@ -47,20 +45,11 @@ const std::set<std::string> kSubjectKeys = {"field", "body_mass", "shoulder", "y
 
 Result<SimConfig> load_sim_config(const std::string& path) {
   // Regular files of bounded size only, as every config (csef/config/text_file.hpp).
-  Result<std::string> text = config::read_config_text(path);
-  if (!text) return make_error(text.error());
-  std::istringstream in(text.value());
+  Result<std::vector<std::pair<std::string, std::string>>> read = config::read_config_entries(path);
+  if (!read) return make_error(read.error());
+  const std::vector<std::pair<std::string, std::string>>& entries = read.value();
   SimConfig c;
   c.path = path;
-  std::vector<std::pair<std::string, std::string>> entries;
-  try {
-    po::options_description none;
-    const po::parsed_options parsed = po::parse_config_file(in, none, /*allow_unregistered=*/true);
-    for (const po::option& o : parsed.options)
-      entries.emplace_back(o.string_key, o.value.empty() ? std::string() : o.value.front());
-  } catch (const po::error& e) {
-    return make_error(path + ": " + e.what());
-  }
   std::map<std::string, std::string> values;
   std::vector<std::string> subjects, starts;
   auto remember = [](std::vector<std::string>& order, const std::string& name) {

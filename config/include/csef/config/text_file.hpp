@@ -4,6 +4,8 @@
 
 #include <cstddef>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "csef/runtime/result.hpp"
 
@@ -19,6 +21,12 @@ inline constexpr std::size_t kMaxConfigLine = 4096;
 /// cannot open config file", "<path>: N bytes; a config file is at most 1048576", "<path>
 /// line L: N characters; config lines are at most 4096".
 Result<std::string> read_config_text(const std::string& path);
+
+/// The `key = value` entries of the INI config file `path` in file order, keys as
+/// "section.name" (read by read_config_text, so with its limits and errors; a syntax error is
+/// "<path>: <what>"). The keys are not checked: the caller knows which are valid.
+Result<std::vector<std::pair<std::string, std::string>>> read_config_entries(
+    const std::string& path);
 
 /// `text` between single quotes, cut to its first 64 characters plus "... (N characters)"
 /// when longer, so that an error never echoes a huge input.
