@@ -86,9 +86,10 @@ message(STATUS "csef ${PROJECT_VERSION}: building ${_parts}")
 if(CSEF_SANITIZE)
   # -O1: Eigen at -O0 runs 50-100x slower than optimised, which would make the sanitizer
   # run of the suite take an hour; -O1 keeps the sanitizers' reports exact (it comes after,
-  # and so overrides, the build type's -O0).
+  # and so overrides, the build type's -O0). -g1: line tables, all a sanitizer report needs,
+  # at a fraction of the compile and link time of full debug information.
   add_compile_options(-fsanitize=${CSEF_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all
-                      -O1 -g)
+                      -O1 -g1)
   add_link_options(-fsanitize=${CSEF_SANITIZE})
 endif()
 

@@ -4,6 +4,9 @@ find_package(Catch2 2.13 REQUIRED)
 include(Catch)
 
 add_library(csef_catch_main STATIC catch_main.cpp)
+# The runner's own speed does not matter (it lists and starts cases); optimising Catch2's main
+# at -O3 costs more compile time than any other file of the project.
+set_source_files_properties(catch_main.cpp PROPERTIES COMPILE_OPTIONS "-O1;-g0")
 target_link_libraries(csef_catch_main PUBLIC Catch2::Catch2)
 
 # csef_add_test(name sources... LIBS libs...): one Catch2 executable, its cases registered

@@ -1,4 +1,5 @@
 #include "csef/fields/tsef.hpp"
+#include "csef/fields/numbers.hpp"
 
 #include <cmath>
 #include <limits>
@@ -6,8 +7,6 @@
 
 namespace csef::fields {
 namespace {
-
-constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // max f_e over the box Omega_0. Relies on convexity: an analytic region (point, ball, box;
 // region.hpp) is convex in the weighted metric, so its distance is a convex function of q and

@@ -15,8 +15,8 @@
 namespace csef::planner {
 namespace {
 
-using A = Arm<fields::UpperLimb4>;
-using J = A::Joints;
+using Arm4 = Arm<fields::UpperLimb4>;
+using Joints4 = Arm4::Joints;
 using detail::Vec8;
 
 // Newton projections onto c = 0 after the QP step; each squares the error, so two or three
@@ -26,12 +26,13 @@ constexpr int kProjections = 5;
 struct Side {
   const fields::UpperLimb4* arm = nullptr;
   Eigen::Vector3d p0 = Eigen::Vector3d::Zero();
-  J lo, hi;
-  Eigen::Vector3d hand(const J& q) const { return p0 + arm->fk(q); }
+  Joints4 lo, hi;
+  Eigen::Vector3d hand(const Joints4& q) const { return p0 + arm->fk(q); }
 };
 
 // Coupling c(q) = |p_r - p_l| - d and its gradient over (q_l, q_r).
-double coupling(const Side& l, const Side& r, const J& ql, const J& qr, double d, Vec8* grad) {
+double coupling(const Side& l, const Side& r, const Joints4& ql, const Joints4& qr, double d,
+                Vec8* grad) {
   const Eigen::Vector3d v = r.hand(qr) - l.hand(ql);
   const double n = v.norm();
   if (grad) {
@@ -170,8 +171,8 @@ BimanualPlan plan_bimanual(const runtime::Grid<4>& left_field, const fields::Tse
   l.hi = upper_limits(*l.arm);
   r.lo = lower_limits(*r.arm);
   r.hi = upper_limits(*r.arm);
-  J ql = q0_l;
-  J qr = q0_r;
+  Joints4 ql = q0_l;
+  Joints4 qr = q0_r;
   for (const std::string& e : {detail::check_limits(*l.arm, ql, "left start posture"),
                                detail::check_limits(*r.arm, qr, "right start posture")}) {
     if (!e.empty()) return finish(PlanStatus::InvalidInput, 0, "bimanual: " + e);
@@ -198,10 +199,10 @@ BimanualPlan plan_bimanual(const runtime::Grid<4>& left_field, const fields::Tse
   if (!tl) return finish(PlanStatus::Unreachable, 0, "bimanual: left target: " + tl.error());
   auto tr = target_posture(right_ik, p_r);
   if (!tr) return finish(PlanStatus::Unreachable, 0, "bimanual: right target: " + tr.error());
-  const J qdl = *tl, qdr = *tr;
+  const Joints4 qdl = *tl, qdr = *tr;
   out.left.q_target = qdl;
   out.right.q_target = qdr;
-  auto record = [&](const J& a, double fa, const J& b, double fb) {
+  auto record = [&](const Joints4& a, double fa, const Joints4& b, double fb) {
     out.left.q.push_back(to_joint_vector(a));
     out.left.hand.push_back(to_task_vector<3>(l.hand(a)));
     out.left.f_e.push_back(fa);
@@ -224,13 +225,15 @@ BimanualPlan plan_bimanual(const runtime::Grid<4>& left_field, const fields::Tse
       return finish(PlanStatus::MaxIterations, it,
                     "bimanual: " + std::to_string(it) + " steps without reaching both targets");
     }
-    J nl, nr;
+    Joints4 nl, nr;
     if ((ql - qdl).norm() <= o.potential.step && (qr - qdr).norm() <= o.potential.step) {
       nl = qdl;  // both final steps at once: the targets satisfy the coupling
       nr = qdr;
     } else {
-      const J ul = detail::potential_step<4>(ql, qdl, sl.gradient, l.lo, l.hi, o.potential, rng_l);
-      const J ur = detail::potential_step<4>(qr, qdr, sr.gradient, r.lo, r.hi, o.potential, rng_r);
+      const Joints4 ul =
+          detail::potential_step<4>(ql, qdl, sl.gradient, l.lo, l.hi, o.potential, rng_l);
+      const Joints4 ur =
+          detail::potential_step<4>(qr, qdr, sr.gradient, r.lo, r.hi, o.potential, rng_r);
       Vec8 du, a, step;
       du << ul - ql, ur - qr;
       const double c = coupling(l, r, ql, qr, d, &a);

@@ -20,10 +20,10 @@ std::string format_vector(const fields::JointVector& v) {
 
 namespace {
 
-// A step that lowers f_e by less than this (weighted rad) is no progress; kStallSteps of
+// A step that lowers f_e by less than this (weighted rad) is no progress; kCase1StallSteps of
 // those in a row mean the flow has stalled (a joint limit, a ridge, a flat cell).
-constexpr double kProgress = 1e-12;
-constexpr int kStallSteps = 50;
+constexpr double kCase1Progress = 1e-12;
+constexpr int kCase1StallSteps = 50;
 
 template <class Model>
 Plan case1(const runtime::Grid<Arm<Model>::kDof>& field, const Model& arm,
@@ -97,10 +97,10 @@ Plan case1(const runtime::Grid<Arm<Model>::kDof>& field, const Model& arm,
     q = (q - a * w_inv.cwiseProduct(g_u / g_norm)).cwiseMax(lo).cwiseMin(hi);
     s = field.sample(q);
     b.add(q, s.value);
-    if (s.value < best - kProgress) {
+    if (s.value < best - kCase1Progress) {
       best = s.value;
       stalled = 0;
-    } else if (++stalled >= kStallSteps) {
+    } else if (++stalled >= kCase1StallSteps) {
       return b.finish(PlanStatus::Stuck, it + 1,
                       "case 1: f_e stalled at " + std::to_string(s.value) +
                           " (a joint limit or a ridge of the field)");

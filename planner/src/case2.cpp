@@ -1,4 +1,5 @@
 #include "csef/planner/case2.hpp"
+#include "csef/fields/numbers.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -13,13 +14,13 @@
 
 namespace csef::planner {
 namespace {
+using fields::kTwoPi;
 
-constexpr double kTwoPi = 2.0 * std::numbers::pi;
 // A refined posture must reach the target to this (m): the exact IK is good to 1e-9.
 constexpr double kIkTolerance = 1e-7;
-// kStallSteps steps without getting closer to q_d by kProgress (rad) mean Stuck.
-constexpr double kProgress = 1e-12;
-constexpr int kStallSteps = 200;
+// kCase2StallSteps steps without getting closer to q_d by kCase2Progress (rad) mean Stuck.
+constexpr double kCase2Progress = 1e-12;
+constexpr int kCase2StallSteps = 200;
 
 struct Target {
   PlanStatus status = PlanStatus::InvalidInput;
@@ -266,13 +267,14 @@ Plan walk(const runtime::Grid<Arm<Model>::kDof>& field, const Model& arm,
     s = field.sample(q);
     b.add(q, s.value);
     dist = (q - q_d).norm();
-    if (dist < best - kProgress) {
+    if (dist < best - kCase2Progress) {
       best = dist;
       stalled = 0;
-    } else if (++stalled >= kStallSteps) {
+    } else if (++stalled >= kCase2StallSteps) {
       return b.finish(PlanStatus::Stuck, it + 1,
                       "case 2: no progress towards the target posture for " +
-                          std::to_string(kStallSteps) + " steps (w_goal <= w_grad + w_noise?)");
+                          std::to_string(kCase2StallSteps) +
+                          " steps (w_goal <= w_grad + w_noise?)");
     }
   }
 }

@@ -1,4 +1,5 @@
 #include "csef/planner/closest_ik.hpp"
+#include "csef/fields/numbers.hpp"
 
 #include <cmath>
 #include <limits>
@@ -11,7 +12,7 @@
 namespace csef::planner {
 
 namespace {
-constexpr double kTwoPi = 2.0 * std::numbers::pi;
+using fields::kTwoPi;
 
 // The representation x + 2 pi k within [lo, hi] closest to ref; NaN when none is inside.
 double closest_representation(double x, double lo, double hi, double ref) noexcept {

@@ -8,13 +8,14 @@
 #include <random>
 
 #include "csef/fields/models/upper_limb4/ik_swivel.hpp"
+#include "csef/fields/numbers.hpp"
 #include "csef/fields/presets.hpp"
 #include "csef/fields/tsef_presets.hpp"
 
 using namespace csef::fields;
 namespace {
 
-constexpr double kPi = std::numbers::pi;
+using csef::fields::kPi;
 
 UpperLimb4::Joints random_q(const UpperLimb4& arm, std::mt19937_64& rng) {
   UpperLimb4::Joints q;

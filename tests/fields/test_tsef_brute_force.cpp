@@ -13,6 +13,7 @@
 #include <random>
 #include <vector>
 
+#include "csef/fields/numbers.hpp"
 #include "csef/fields/presets.hpp"
 #include "csef/fields/tsef_presets.hpp"
 #include "csef/verify/tsef_brute_force.hpp"
@@ -21,7 +22,7 @@ using namespace csef::fields;
 namespace {
 
 using Joints = UpperLimb4::Joints;
-constexpr double kPi = std::numbers::pi;
+using csef::fields::kPi;
 
 bool within_limits(const UpperLimb4& arm, const Joints& q) {
   for (int i = 0; i < 4; ++i)

@@ -5,14 +5,24 @@
 
 #include <random>
 
+#include <catch2/catch.hpp>
+
 #include <Eigen/Cholesky>
 #include <Eigen/Geometry>
 
+#include "csef/robot/cartesian_impedance.hpp"
 #include "csef/robot/panda.hpp"
 #include "csef/robot/panda_kinematics.hpp"
 #include "csef/robot/panda_state.hpp"
 
 namespace csef::test {
+
+/// A controller with options o; the test fails if create() rejects them.
+inline robot::CartesianImpedanceController make_controller(const robot::ImpedanceOptions& o) {
+  auto c = robot::CartesianImpedanceController::create(o);
+  REQUIRE(c.ok());
+  return std::move(*c);
+}
 
 /// The state of the Panda (Franka Hand TCP) at q, dq; no mass matrix.
 inline robot::PandaState panda_state(const robot::Vector7d& q,

@@ -31,12 +31,6 @@ ImpedanceOptions bare() {
   return o;
 }
 
-CartesianImpedanceController make(const ImpedanceOptions& o) {
-  auto c = CartesianImpedanceController::create(o);
-  REQUIRE(c.ok());
-  return std::move(*c);
-}
-
 CartesianPose rotated_about_ee_z(const Eigen::Isometry3d& T, double theta) {
   CartesianPose p = CartesianPose::from_transform(T);
   p.orientation =
@@ -53,7 +47,8 @@ TEST_CASE("impedance: at the target with zero velocity the torque is the Corioli
     s.coriolis << 0.3, -0.2, 0.1, 0.05, -0.01, 0.02, -0.03;
     s.has_mass = with_mass;
     s.mass = test::random_spd(rng);
-    auto c = make(ImpedanceOptions{});  // the defaults: ramp and rate limit on
+    auto c =
+        csef::test::make_controller(ImpedanceOptions{});  // the defaults: ramp and rate limit on
     c.start(s);
     for (int i = 0; i < 10; ++i) {
       const auto out = c.update(s);
@@ -67,7 +62,7 @@ TEST_CASE("impedance: at the target with zero velocity the torque is the Corioli
 TEST_CASE("impedance: position and orientation error against a hand computation") {
   robot::PandaState s = test::panda_state(test::ready_posture());
   const Eigen::Matrix3d R = s.O_T_EE.linear();
-  auto c = make(bare());
+  auto c = csef::test::make_controller(bare());
   c.start(s);
   const Eigen::Vector3d dp(0.02, -0.01, 0.03);
   for (double theta : {0.3, -1.0, 3.0, 4.0}) {
@@ -110,7 +105,7 @@ TEST_CASE("impedance: damping against 2 zeta sqrt(Lambda K) for a diagonal Lambd
       o.damping_ratio = zeta;
       o.damping = design;
       o.nullspace_stiffness = 0.0;
-      auto c = make(o);
+      auto c = csef::test::make_controller(o);
       c.start(s);
       const auto out = c.update(s);
       const Vector6d lambda =
@@ -126,7 +121,7 @@ TEST_CASE("impedance: filters converge by (1 - filter)^n and the ramp is linear"
   ImpedanceOptions o;
   o.filter = 0.01;
   o.ramp_time = 0.2;
-  auto c = make(o);
+  auto c = csef::test::make_controller(o);
   c.start(s);
   const CartesianPose p0 = CartesianPose::from_transform(s.O_T_EE);
   CartesianPose t = rotated_about_ee_z(s.O_T_EE, 0.8);
@@ -150,7 +145,7 @@ TEST_CASE("impedance: filters converge by (1 - filter)^n and the ramp is linear"
 }
 
 TEST_CASE("impedance: not started, then started; bad targets are refused") {
-  auto c = make(ImpedanceOptions{});
+  auto c = csef::test::make_controller(ImpedanceOptions{});
   const robot::PandaState s = test::panda_state(test::ready_posture());
   const auto out = c.update(s);
   CHECK(out.status == ControlStatus::NotStarted);

@@ -20,12 +20,6 @@ using robot::Vector7d;
 
 namespace {
 
-CartesianImpedanceController make(const ImpedanceOptions& o) {
-  auto c = CartesianImpedanceController::create(o);
-  REQUIRE(c.ok());
-  return std::move(*c);
-}
-
 Vector7d random_vector(std::mt19937_64& rng, double scale) {
   std::uniform_real_distribution<double> u(-scale, scale);
   Vector7d v;
@@ -52,7 +46,7 @@ TEST_CASE("impedance: the nullspace torque is dynamically consistent, J M^-1 N^T
     s.mass = test::random_spd(rng, 0.2, 3.0);
     s.has_mass = true;
     o.rest_posture = test::random_posture(rng);
-    auto c = make(o);
+    auto c = csef::test::make_controller(o);
     c.start(s);  // target = current pose, zero velocity: the task term is zero
     const auto out = c.update(s);
     REQUIRE(out.task_inertia);
@@ -79,7 +73,7 @@ TEST_CASE("impedance: without a mass matrix the projector removes the range of J
     const Eigen::JacobiSVD<robot::Jacobian> svd(s.zero_jacobian);
     if (svd.singularValues()[5] < 0.05) continue;
     o.rest_posture = test::random_posture(rng);
-    auto c = make(o);
+    auto c = csef::test::make_controller(o);
     c.start(s);
     const auto out = c.update(s);
     CHECK_FALSE(out.task_inertia);
@@ -94,7 +88,7 @@ TEST_CASE("impedance: torque rate and torque limits hold under random states and
   const Vector7d tau_max = robot::to_vector7(robot::kPandaTauMax);
   long checked = 0, saturated = 0;
   for (int episode = 0; episode < 40; ++episode) {
-    auto c = make(o);
+    auto c = csef::test::make_controller(o);
     robot::PandaState s = test::panda_state(test::random_posture(rng));
     c.start(s);
     Vector7d prev = Vector7d::Zero();
@@ -171,7 +165,7 @@ TEST_CASE("impedance: non-finite inputs give the status and a finite, rate-limit
   }
   for (const auto& k : cases) {
     INFO(k.what);
-    auto c = make(o);
+    auto c = csef::test::make_controller(o);
     c.start(good);
     const auto out = c.update(k.s);
     CHECK(out.status == ControlStatus::NonFiniteInput);
@@ -185,7 +179,7 @@ TEST_CASE("impedance: non-finite inputs give the status and a finite, rate-limit
     CHECK(c.update(good).status != ControlStatus::NonFiniteInput);
   }
   // With the default rate limit the safe torque is reached at 1 Nm per tick, never a jump.
-  auto c = make(ImpedanceOptions{});
+  auto c = csef::test::make_controller(ImpedanceOptions{});
   c.start(good);
   robot::PandaState bad = good;
   bad.q[0] = nan;
@@ -211,7 +205,7 @@ TEST_CASE("impedance: near a singularity the guarded task inertia keeps the torq
   s.zero_jacobian.row(0).setZero();
   s.mass = Vector7d::Constant(1.0).asDiagonal();
   s.has_mass = true;
-  auto c = make(o);
+  auto c = csef::test::make_controller(o);
   c.start(s);
   const auto out = c.update(s);
   CHECK(out.task_inertia);

@@ -7,6 +7,7 @@
 
 #include <catch2/catch.hpp>
 
+#include "csef/fields/numbers.hpp"
 #include "csef/robot/cartesian_impedance.hpp"
 #include "csef/robot/panda_kinematics.hpp"
 #include "csef/sim/coupled_plant.hpp"
@@ -17,7 +18,7 @@ using sim::Vector7;
 
 namespace {
 
-constexpr double kPi = std::numbers::pi;
+using csef::fields::kPi;
 const Vector7 kReady = (Vector7() << 0, -kPi / 4, 0, -3 * kPi / 4, 0, kPi / 2, kPi / 4).finished();
 
 sim::PandaModel panda() {

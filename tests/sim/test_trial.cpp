@@ -6,12 +6,13 @@
 
 #include "../planner/planner_test_util.hpp"
 #include "csef/fields/models/upper_limb4/presets.hpp"
+#include "csef/fields/numbers.hpp"
 #include "csef/sim/trial.hpp"
 
 using namespace csef;
 
 namespace {
-constexpr double kPi = std::numbers::pi;
+using csef::fields::kPi;
 
 sim::TrialSpec guidance_spec(const fields::UpperLimb4& arm) {
   sim::TrialSpec spec;

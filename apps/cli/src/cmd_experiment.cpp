@@ -17,6 +17,7 @@
 #include "csef/cli/parse.hpp"
 #include "csef/cli/path_output.hpp"
 #include "csef/cli/plan_session.hpp"
+#include "number_text.hpp"
 
 namespace csef::cli {
 namespace po = boost::program_options;
@@ -30,14 +31,6 @@ std::pair<double, double> wilson(int k, int n) {
   const double centre = (p + z2n / 2) / (1 + z2n);
   const double half = z * std::sqrt(p * (1 - p) / n + z2n / (4.0 * n)) / (1 + z2n);
   return {std::max(0.0, centre - half), std::min(1.0, centre + half)};
-}
-
-std::string num(double v, int precision = 4) {
-  std::ostringstream o;
-  o.setf(std::ios::fixed);
-  o.precision(precision);
-  o << v;
-  return o.str();
 }
 
 std::string sci(double v) {

@@ -22,19 +22,12 @@
 #include "csef/formats/hdf5_io.hpp"
 #include "csef/metadata/job_files.hpp"
 #include "csef/sim/trial.hpp"
+#include "number_text.hpp"
 
 namespace csef::cli {
 namespace po = boost::program_options;
 
 namespace {
-
-std::string num(double v, int precision = 4) {
-  std::ostringstream o;
-  o.setf(std::ios::fixed);
-  o.precision(precision);
-  o << v;
-  return o.str();
-}
 
 // One trial's log as HDF5 (written to a temporary name, renamed when complete).
 Result<void> write_log(const std::string& path, const sim::TrialResult& r) {

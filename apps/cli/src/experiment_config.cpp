@@ -9,16 +9,15 @@
 #include <sstream>
 #include <type_traits>
 
-
-#include "csef/config/text_file.hpp"
 #include "csef/cli/parse.hpp"
+#include "csef/config/text_file.hpp"
 
 namespace csef::cli {
 
 namespace {
 
 // Keys outside [case.*]; each maps to the option it sets below.
-const std::set<std::string> kKeys = {
+const std::set<std::string> kExperimentKeys = {
     "fields.csef",      "fields.tsef",         "random.count",       "random.seed",
     "timing.repeats",   "csef.w_goal",         "csef.w_grad",        "csef.w_noise",
     "csef.goal_radius", "csef.step",           "csef.seed",          "csef.tol_m",
@@ -44,7 +43,8 @@ std::string mismatch(const BakeConfig& a, const BakeConfig& b) {
       (a.subject.upper && !same(*a.subject.upper, *b.subject.upper)))
     return "subject.lower/upper";
   const fields::Region &ra = a.csef.region, &rb = b.csef.region;
-  if (a.region_from_assessor() != b.region_from_assessor() || ra.kind != rb.kind) return "task.region";
+  if (a.region_from_assessor() != b.region_from_assessor() || ra.kind != rb.kind)
+    return "task.region";
   if (ra.kind != fields::RegionKind::Box &&
       (!same(ra.center, rb.center) || ra.epsilon != rb.epsilon))
     return "task.q_opt/epsilon";
@@ -76,7 +76,7 @@ Result<ExperimentConfig> load_experiment_config(const std::string& path) {
         return make_error(path + ": unknown key '" + key + "' (a case has start, target, label)");
       if (std::find(case_order.begin(), case_order.end(), name) == case_order.end())
         case_order.push_back(name);
-    } else if (!kKeys.count(key)) {
+    } else if (!kExperimentKeys.count(key)) {
       return make_error(path + ": unknown key '" + key + "'");
     }
     values[key] = value;

@@ -8,7 +8,6 @@
 #include <set>
 #include <sstream>
 
-
 #include "csef/cli/parse.hpp"
 #include "csef/config/text_file.hpp"
 
@@ -16,29 +15,29 @@ namespace csef::cli {
 
 namespace {
 
-const std::set<std::string> kKeys = {"simulation.scenario",
-                                     "simulation.seed",
-                                     "simulation.grid_points",
-                                     "simulation.start_delay",
-                                     "simulation.hold_time",
-                                     "guidance.target",
-                                     "drilling.point",
-                                     "drilling.spread",
-                                     "drilling.workpieces",
-                                     "human.stiffness",
-                                     "human.damping",
-                                     "human.intent_time_constant",
-                                     "grasp.stiffness",
-                                     "grasp.damping",
-                                     "robot.translational_stiffness",
-                                     "robot.rotational_stiffness",
-                                     "robot.filter",
-                                     "robot.seed",
-                                     "plant.substeps",
-                                     "plant.friction",
-                                     "ptp.max_hand_speed",
-                                     "csef.step",
-                                     "csef.max_joint_speed"};
+const std::set<std::string> kSimulationKeys = {"simulation.scenario",
+                                               "simulation.seed",
+                                               "simulation.grid_points",
+                                               "simulation.start_delay",
+                                               "simulation.hold_time",
+                                               "guidance.target",
+                                               "drilling.point",
+                                               "drilling.spread",
+                                               "drilling.workpieces",
+                                               "human.stiffness",
+                                               "human.damping",
+                                               "human.intent_time_constant",
+                                               "grasp.stiffness",
+                                               "grasp.damping",
+                                               "robot.translational_stiffness",
+                                               "robot.rotational_stiffness",
+                                               "robot.filter",
+                                               "robot.seed",
+                                               "plant.substeps",
+                                               "plant.friction",
+                                               "ptp.max_hand_speed",
+                                               "csef.step",
+                                               "csef.max_joint_speed"};
 const std::set<std::string> kSubjectKeys = {"field", "body_mass", "shoulder", "yaw"};
 
 }  // namespace
@@ -69,7 +68,7 @@ Result<SimConfig> load_sim_config(const std::string& path) {
       if (dot <= 6 || name.empty() || field != "q")
         return make_error(path + ": unknown key '" + key + "' (a start has q)");
       remember(starts, name);
-    } else if (!kKeys.count(key)) {
+    } else if (!kSimulationKeys.count(key)) {
       return make_error(path + ": unknown key '" + key + "'");
     }
     values[key] = value;

@@ -3,17 +3,13 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include "csef/fields/numbers.hpp"
 
 #include "csef/fields/models/planar2/ik_planar2.hpp"
 #include "csef/fields/tsef.hpp"
 
 namespace csef::fields {
-namespace {
-
-constexpr double kTwoPi = 2.0 * std::numbers::pi;
-constexpr double kInf = std::numeric_limits<double>::infinity();
-
-}  // namespace
+namespace {}  // namespace
 
 TsefSample TsefSolver::solve_planar2(const PlanarArm2& arm,
                                      const Eigen::Vector2d& t) const noexcept {

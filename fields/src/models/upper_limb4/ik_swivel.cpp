@@ -1,4 +1,5 @@
 #include "csef/fields/models/upper_limb4/ik_swivel.hpp"
+#include "csef/fields/numbers.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -12,9 +13,6 @@
 namespace csef::fields {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-constexpr double kTwoPi = 2.0 * std::numbers::pi;
-constexpr double kInf = std::numeric_limits<double>::infinity();
 // Returned by the arc objective outside the limits: Brent then simply avoids the point.
 constexpr double kInfeasible = 1e300;
 // Swivel-angle tolerances (rad): arc ends to 1e-12, so an end minimum is within ~1e-12 of

@@ -2,15 +2,12 @@
 // Euler branches (ik_swivel.hpp).
 #include <algorithm>
 #include <limits>
+#include "csef/fields/numbers.hpp"
 
 #include "csef/fields/tsef.hpp"
 
 namespace csef::fields {
-namespace {
-
-constexpr double kInf = std::numeric_limits<double>::infinity();
-
-}  // namespace
+namespace {}  // namespace
 
 SwivelSolution TsefSolver::arcs(const TaskVector& p) const noexcept {
   SwivelSolution sol;

@@ -1,4 +1,5 @@
 #include "csef/fields/models/upper_limb4/upper_limb4.hpp"
+#include "csef/fields/numbers.hpp"
 
 #include <cmath>
 #include <numbers>
@@ -10,9 +11,6 @@
 
 namespace csef::fields {
 namespace {
-
-constexpr double kPi = std::numbers::pi;
-constexpr double kTwoPi = 2.0 * std::numbers::pi;
 
 // The left arm is the sagittal mirror image: negate every y component.
 Eigen::Vector3d mirror_if_left(Side side, Eigen::Vector3d v) noexcept {
