@@ -8,6 +8,7 @@
 #include <random>
 
 #include "csef/fields/models/planar2/ik_planar2.hpp"
+#include "csef/fields/numbers.hpp"
 #include "csef/fields/presets.hpp"
 #include "csef/fields/tsef.hpp"
 #include "csef/fields/tsef_presets.hpp"
@@ -15,7 +16,7 @@
 using namespace csef::fields;
 namespace {
 
-constexpr double kPi = std::numbers::pi;
+using csef::fields::kPi;
 
 double wrap_pi(double x) { return std::remainder(x, 2.0 * kPi); }
 

@@ -8,9 +8,10 @@
 
 #include "csef/fields/models/planar2/planar_arm2.hpp"
 #include "csef/fields/models/upper_limb4/upper_limb4.hpp"
+#include "csef/fields/numbers.hpp"
 
 using namespace csef::fields;
-constexpr double kPi = std::numbers::pi;
+using csef::fields::kPi;
 
 TEST_CASE("planar arm: closed-form postures and Jacobian") {
   PlanarArm2 arm;

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "csef/fields/models/upper_limb4/upper_limb4.hpp"
+#include "csef/fields/numbers.hpp"
 #include "csef/fields/rula_angles.hpp"
 #include "csef/fields/rula_bands.hpp"
 #include "csef/fields/rula_optimum.hpp"
@@ -21,7 +22,7 @@
 
 using namespace csef::fields;
 using Joints = UpperLimb4::Joints;
-constexpr double kPi = std::numbers::pi;
+using csef::fields::kPi;
 constexpr double kRad = kPi / 180.0;
 
 namespace {

@@ -11,6 +11,7 @@
 #include <Eigen/Cholesky>
 
 #include "csef/baker/bake_tsef.hpp"
+#include "csef/fields/numbers.hpp"
 #include "csef/fields/presets.hpp"
 #include "csef/fields/tsef_presets.hpp"
 #include "csef/planner/case2.hpp"
@@ -20,7 +21,7 @@ using namespace csef;
 
 namespace {
 
-constexpr double kPi = std::numbers::pi;
+using csef::fields::kPi;
 
 // Dense search: every node of a 0.0015 rad grid over [-pi, pi]^2 whose hand is within
 // 2 mm of p; the one with the least f_e. Knows nothing of IK branches.

@@ -9,6 +9,7 @@
 #include <Eigen/Eigenvalues>
 #include <catch2/catch.hpp>
 
+#include "csef/fields/numbers.hpp"
 #include "csef/sim/panda_model.hpp"
 
 using csef::sim::Matrix7;
@@ -17,7 +18,7 @@ using csef::sim::Vector7;
 
 namespace {
 
-constexpr double kPi = std::numbers::pi;
+using csef::fields::kPi;
 
 PandaModel make_model(bool hand = true) {
   csef::sim::PandaModelOptions o;
