@@ -2,8 +2,11 @@
 #include <algorithm>
 #include <iomanip>
 #include <ostream>
+#include <sstream>
+#include <vector>
 
 #include "command_line.hpp"
+#include "csef/baker/grid_spec.hpp"
 #include "csef/cli/parse.hpp"
 #include "csef/formats/hdf5_io.hpp"
 #include "csef/metadata/attribute_names.hpp"
@@ -29,13 +32,12 @@ void print(std::ostream& out, const char* label, const ErrorStats& s) {
 
 int run_verify(const Args& args, std::ostream& out, std::ostream& err) {
   po::options_description desc("options");
-  desc.add_options()
-      ("file", po::value<std::string>()->required(), "baked field (.h5)")
-      ("samples,n", po::value<std::string>()->default_value("20000"),
-       "random points (and as many random cell midpoints)")
-      ("tolerance,t", po::value<std::string>(),
-       "max |value error| (rad); default: half the weighted cell diagonal + float rounding")
-      ("seed", po::value<std::string>()->default_value("1"), "random seed");
+  desc.add_options()("file", po::value<std::string>()->required(), "baked field (.h5)")(
+      "samples,n", po::value<std::string>()->default_value("20000"),
+      "random points (and as many random cell midpoints)")(
+      "tolerance,t", po::value<std::string>(),
+      "max |value error| (rad); default: half the weighted cell diagonal + float rounding")(
+      "seed", po::value<std::string>()->default_value("1"), "random seed");
   po::positional_options_description pos;
   pos.add("file", 1);
   ParsedCommand p = parse_command("verify", args, desc, pos, "FILE.h5 [options]", out, err);
@@ -70,10 +72,12 @@ int run_verify(const Args& args, std::ostream& out, std::ostream& err) {
     Result<TsefVerifyReport> r = verify_tsef(file.value(), to);
     if (!r) return err << "csef verify: " << path << ": " << r.error() << "\n", kExitBadInput;
     out << std::setprecision(4);
-    out << "verify " << path << " against a brute-force ergonomic IK (dense joint sampling, "
+    out << "verify " << path
+        << " against a brute-force ergonomic IK (dense joint sampling, "
            "Newton projection, nullspace descent)\n"
         << "  " << r->voxels << " random reachable voxels: baked above brute force by at most "
-        << r->max_above << " rad, below by at most " << r->max_below << " rad; brute force found no "
+        << r->max_above << " rad, below by at most " << r->max_below
+        << " rad; brute force found no "
         << "solution at " << r->brute_missed << "\n"
         << "  stored q*: max |FK(q*) - p| " << r->max_fk_error << " m, max joint-limit excess "
         << r->max_limit_excess << " rad, max |F_e - f_e(q*)| " << r->max_qstar_mismatch << " rad\n"
@@ -94,14 +98,39 @@ int run_verify(const Args& args, std::ostream& out, std::ostream& err) {
     Result<RegionVerifyReport> r = verify_assessor_field(file.value(), ro);
     if (!r) return err << "csef verify: " << path << ": " << r.error() << "\n", kExitBadInput;
     out << std::setprecision(4);
+    const LipschitzReport& l = r->lipschitz;
+    std::vector<double> qa(file->axes.size()), qb(file->axes.size());
+    baker::GridSpec g;
+    for (const auto& a : file->axes) g.axes.push_back(a.axis);
+    g.node(l.worst_a, qa.data());
+    g.node(l.worst_b, qb.data());
+    const auto point = [](const std::vector<double>& q) {
+      std::ostringstream s;
+      s << std::setprecision(4) << "(";
+      for (std::size_t k = 0; k < q.size(); ++k) s << (k ? ", " : "") << q[k];
+      return s.str() + ")";
+    };
     out << "verify " << path << " against a brute-force distance to the assessor's region\n"
+        << "  the sampled region S: inside nodes and " << r->crossings
+        << " edge crossings of the surrogate; " << r->nodes
+        << " random nodes against the exhaustive distance to S: max error " << r->set_max_abs
+        << " rad, " << r->set_mismatch << " beyond float rounding, " << r->above_inside_nodes
+        << " above the distance to the inside nodes, " << r->inside_mismatch
+        << " inside Omega not zero\n"
+        << "  Lipschitz (weighted, node pairs within two cells): " << l.violations << " of "
+        << l.pairs << " pairs violate; worst |f(x) - f(y)| - |x - y| = " << l.max_excess
+        << " rad at x = " << point(qa) << ", y = " << point(qb) << " (|x - y| " << l.worst_distance
+        << ")\n"
         << "  reference: the region re-sampled " << ro.refine << "x finer, " << r->boundary_points
-        << " boundary nodes, exhaustive search\n"
-        << "  " << r->nodes << " random nodes: value error max " << r->max_abs << " mean "
-        << r->mean_abs << " rad; " << r->inside_mismatch << " nodes inside Omega not zero\n"
-        << "  tolerance " << r->tolerance << " rad (default bound " << r->bound
-        << ": weighted cell diagonal + the reference's)\n"
-        << (r->passed ? "PASS" : "FAIL") << "\n";
+        << " crossings, exhaustive search: above by at most " << r->max_above << " rad, below by "
+        << r->max_below << " rad, mean |error| " << r->mean_abs << " rad\n";
+    if (ro.tolerance >= 0)
+      out << "  tolerance " << ro.tolerance << " rad (given)\n";
+    else
+      out << "  bounds: above " << r->bound_above << " rad (reference crossings to S), below "
+          << r->bound_below << " rad (crossing shift on its edge; a priori <= " << r->a_max
+          << ", cell diagonal " << r->delta << ")\n";
+    out << (r->passed ? "PASS" : "FAIL") << "\n";
     return r->passed ? kExitOk : kExitCheckFailed;
   }
   Result<fields::CsefDefinition> field = metadata::csef_from_file(file.value());
