@@ -12,13 +12,13 @@ namespace csef::verify {
 struct VerifyOptions {
   std::uint64_t samples = 20000;  ///< random points, and as many random cell midpoints
   std::uint64_t seed = 1;
-  double tolerance = -1.0;  ///< max |value error| allowed (rad); < 0: the default bound
+  double tolerance = -1.0;        ///< max |value error| allowed (rad); < 0: the default bound
 };
 
 struct ErrorStats {
   std::uint64_t count = 0;
-  double max_abs = 0.0;           ///< rad
-  double mean_abs = 0.0;          ///< rad
+  double max_abs = 0.0;   ///< rad
+  double mean_abs = 0.0;  ///< rad
   std::uint64_t angle_count = 0;  ///< points where both gradients are non-zero and defined
   double max_angle_deg = 0.0;
   double mean_angle_deg = 0.0;
