@@ -1,7 +1,8 @@
 // The exact weighted distance transforms: the squared transform against brute force in
-// every dimension, the sub-cell region distance against analytic balls and boxes within
-// the bound stated in docs/distance_transform.md, its convergence, signs, determinism and
-// input errors.
+// every dimension; the region distance against the exhaustive distance to its sampled set,
+// its Lipschitz property and the inside-node bound, against analytic balls and boxes
+// within the bounds stated in docs/distance_transform.md; convergence, signs, determinism
+// and input errors.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -217,8 +218,7 @@ TEST_CASE("squared_distance_transform: inf handling") {
 
 namespace {
 
-// The bound of docs/distance_transform.md for a smooth boundary of curvature radius R
-// (weighted units) and a distance-like level: delta^2 / (2 R).
+// delta, the weighted cell diagonal (weighted units).
 double cell_diagonal(const baker::GridSpec& g, const fields::JointVector& w) {
   double s = 0;
   for (int i = 0; i < g.dim(); ++i) s += std::pow(w[i] * g.axes[i].spacing(), 2);
@@ -267,150 +267,258 @@ Ball random_ball(std::mt19937_64& rng, const baker::GridSpec& g, const fields::J
   return b;
 }
 
-struct ErrorStats {
-  double max = 0;             // max |f - exact| over the checked nodes
-  double max_over_bound = 0;  // max |f - exact| / bound
-};
+// The sampled region S of docs/distance_transform.md, by enumeration: the inside nodes
+// (level <= 0; with `inside_side` false the outside nodes instead, the S' of the signed
+// mode) and the crossing of every edge between an inside and an outside node, where the
+// linear interpolant of the level is 0. Points in weighted coordinates, D per point.
+std::vector<double> sampled_set(const baker::GridSpec& g, const std::vector<double>& level,
+                                const fields::JointVector& w, bool inside_side) {
+  const int d = g.dim();
+  std::vector<double> pts, q(static_cast<std::size_t>(d));
+  for (std::uint64_t i = 0; i < level.size(); ++i) {
+    const auto ix = indices(g, i);
+    g.node(i, q.data());
+    if ((level[i] <= 0) == inside_side)
+      for (int k = 0; k < d; ++k) pts.push_back(w[k] * q[k]);
+    std::uint64_t stride = 1;
+    for (int k = d - 1; k >= 0; --k) {
+      if (ix[static_cast<std::size_t>(k)] + 1 < g.axes[k].count) {
+        const double l0 = level[i], l1 = level[i + stride];
+        if ((l0 <= 0) != (l1 <= 0)) {
+          const double t = l0 / (l0 - l1);
+          for (int j = 0; j < d; ++j)
+            pts.push_back(w[j] * (q[j] + (j == k ? t * g.axes[k].spacing() : 0.0)));
+        }
+      }
+      stride *= static_cast<std::uint64_t>(g.axes[k].count);
+    }
+  }
+  return pts;
+}
 
-// Region distance of the ball (level = ||W (q - c)|| - eps, or its square variant) against
-// the analytic one at every node.
-ErrorStats ball_errors(const baker::GridSpec& g, const Ball& b, bool signed_inside,
-                       bool squared_level, int threads = 2) {
-  const std::uint64_t n = g.node_count();
-  std::vector<double> level(n);
-  std::vector<double> q(static_cast<std::size_t>(g.dim()));
-  for (std::uint64_t i = 0; i < n; ++i) {
-    g.node(i, q.data());
-    const double r = b.r(q.data());
-    level[i] = squared_level ? r * r - b.eps * b.eps : r - b.eps;
+// Exhaustive search: weighted distance from node x to the nearest point of pts.
+double nearest_point(const baker::GridSpec& g, std::uint64_t x, const fields::JointVector& w,
+                     const std::vector<double>& pts) {
+  const int d = g.dim();
+  std::vector<double> q(static_cast<std::size_t>(d));
+  g.node(x, q.data());
+  double best = kInf;
+  for (std::size_t p = 0; p < pts.size(); p += static_cast<std::size_t>(d)) {
+    double s = 0;
+    for (int k = 0; k < d; ++k)
+      s += std::pow(w[k] * q[k] - pts[p + static_cast<std::size_t>(k)], 2);
+    best = std::min(best, s);
   }
-  auto f = baker::region_distance_field(g, level, b.w, signed_inside, threads);
-  REQUIRE(f.ok());
-  const double delta = cell_diagonal(g, b.w);
-  const double bound = delta * delta / (2 * b.eps);
-  ErrorStats e;
-  for (std::uint64_t i = 0; i < n; ++i) {
-    g.node(i, q.data());
-    const double r = b.r(q.data());
-    const double exact = signed_inside ? r - b.eps : std::max(0.0, r - b.eps);
-    // float storage adds half an ulp of the value.
-    const double err = std::abs(f.value()[i] - exact) - 6e-8 * std::abs(exact);
-    e.max = std::max(e.max, err);
-    e.max_over_bound = std::max(e.max_over_bound, err / bound);
+  return std::sqrt(best);
+}
+
+// Weighted distance between nodes x and y.
+double node_distance(const baker::GridSpec& g, std::uint64_t x, std::uint64_t y,
+                     const fields::JointVector& w) {
+  std::vector<double> a(static_cast<std::size_t>(g.dim())), b(a.size());
+  g.node(x, a.data());
+  g.node(y, b.data());
+  double s = 0;
+  for (int k = 0; k < g.dim(); ++k) s += std::pow(w[k] * (a[k] - b[k]), 2);
+  return std::sqrt(s);
+}
+
+// Float32 storage: 2^-24 relative per value, and a margin for the double arithmetic.
+constexpr double kFloatRounding = 6e-8;
+
+// Levels of three kinds on a grid: a weighted ball (smooth), a box (kinks), and noise (a
+// region of many small pieces, the hardest case for a point set's distance).
+std::vector<double> test_level(std::mt19937_64& rng, const baker::GridSpec& g,
+                               const fields::JointVector& w, int kind) {
+  std::vector<double> level(g.node_count()), q(static_cast<std::size_t>(g.dim()));
+  std::uniform_real_distribution<double> u(0, 1);
+  Ball b = random_ball(rng, g, w);
+  // Centred on a node, so that even a coarse grid has a node inside.
+  for (int k = 0; k < g.dim(); ++k) {
+    const double h = g.axes[k].spacing();
+    b.c[k] = g.axes[k].min + h * std::round((b.c[k] - g.axes[k].min) / h);
   }
-  return e;
+  for (std::uint64_t i = 0; i < level.size(); ++i) {
+    g.node(i, q.data());
+    if (kind == 0) level[i] = b.r(q.data()) - b.eps;
+    if (kind == 1) {
+      double m = -kInf;
+      for (int k = 0; k < g.dim(); ++k)
+        m = std::max(m, w[k] * std::abs(q[k] - b.c[k]) - 0.7 * b.eps);
+      level[i] = m;
+    }
+    if (kind == 2) level[i] = u(rng) - 0.7;
+  }
+  return level;
 }
 
 }  // namespace
 
-TEST_CASE("region_distance_field: weighted ball within delta^2 / (2 R) in D = 2, 3, 4") {
+TEST_CASE("region_distance_field: the exact distance to the sampled set, by exhaustive search") {
   std::mt19937_64 rng(6);
-  const std::vector<std::vector<int>> shapes = {{121, 97}, {41, 37, 45}, {19, 23, 21, 17}};
-  for (const auto& counts : shapes) {
-    const auto g = random_grid(rng, counts);
-    const auto wv = random_weights(rng, g.dim());
-    const auto w = vec(wv);
-    const Ball b = random_ball(rng, g, w);
-    INFO("D = " << g.dim() << ", delta / eps = " << cell_diagonal(g, w) / b.eps);
-    for (bool signed_inside : {false, true})
-      for (bool squared_level : {false, true}) {
-        const auto e = ball_errors(g, b, signed_inside, squared_level);
-        INFO("signed " << signed_inside << ", squared level " << squared_level << ": max error "
-                       << e.max << " = " << e.max_over_bound << " bound");
-        CHECK(e.max_over_bound <= 1.0);
+  const std::vector<std::vector<int>> shapes = {{23}, {17, 13}, {9, 11, 8}, {6, 7, 5, 6}};
+  for (const auto& counts : shapes)
+    for (int kind = 0; kind < 3; ++kind) {
+      const auto g = random_grid(rng, counts);
+      const auto w = vec(random_weights(rng, g.dim()));
+      const auto level = test_level(rng, g, w, kind);
+      const auto s_in = sampled_set(g, level, w, true), s_out = sampled_set(g, level, w, false);
+      for (bool signed_inside : {false, true}) {
+        auto f = baker::region_distance_field(g, level, w, signed_inside, 2);
+        if (!f) {  // noise on a tiny grid may leave one side empty
+          INFO(f.error());
+          CHECK(signed_inside);
+          continue;
+        }
+        for (std::uint64_t x = 0; x < level.size(); ++x) {
+          const bool in = level[x] <= 0;
+          double expect = in ? (signed_inside ? -nearest_point(g, x, w, s_out) : 0.0)
+                             : nearest_point(g, x, w, s_in);
+          INFO("D = " << g.dim() << ", kind " << kind << ", signed " << signed_inside << ", node "
+                      << x);
+          REQUIRE(std::abs(f.value()[x] - expect) <= kFloatRounding * std::abs(expect) + 1e-12);
+        }
       }
-  }
+    }
 }
 
-TEST_CASE("region_distance_field: axis-aligned box within its bound in D = 2, 3, 4") {
+TEST_CASE(
+    "region_distance_field: 1-Lipschitz on every node pair, never above the inside-node distance") {
   std::mt19937_64 rng(7);
-  const std::vector<std::vector<int>> shapes = {{101, 89}, {37, 41, 33}, {17, 19, 21, 18}};
-  std::uniform_real_distribution<double> u(0.3, 0.7), hw(0.12, 0.3);
-  for (const auto& counts : shapes) {
-    const auto g = random_grid(rng, counts);
-    const auto w = vec(random_weights(rng, g.dim()));
-    Box box{fields::JointVector(g.dim()), fields::JointVector(g.dim()), w};
-    for (int i = 0; i < g.dim(); ++i) {
-      const double ext = g.axes[i].max - g.axes[i].min;
-      box.c[i] = g.axes[i].min + u(rng) * ext;
-      box.half[i] = hw(rng) * ext;
-    }
-    const std::uint64_t n = g.node_count();
-    std::vector<double> level(n), q(static_cast<std::size_t>(g.dim()));
-    for (std::uint64_t i = 0; i < n; ++i) {
-      g.node(i, q.data());
-      level[i] = box.level(q.data());
-    }
-    const double delta = cell_diagonal(g, w);
-    double a_max = 0;
-    for (int i = 0; i < g.dim(); ++i) a_max = std::max(a_max, w[i] * g.axes[i].spacing());
-    for (bool signed_inside : {false, true}) {
-      auto f = baker::region_distance_field(g, level, w, signed_inside, 2);
+  const std::vector<std::vector<int>> shapes = {{61, 47}, {15, 13, 17}, {8, 9, 7, 8}};
+  for (const auto& counts : shapes)
+    for (int kind = 0; kind < 3; ++kind) {
+      const auto g = random_grid(rng, counts);
+      const auto w = vec(random_weights(rng, g.dim()));
+      const auto level = test_level(rng, g, w, kind);
+      auto f = baker::region_distance_field(g, level, w, false, 2);
       REQUIRE(f.ok());
-      double worst = 0, worst_face = 0;
+      const std::uint64_t n = level.size();
+      // The node-snapped distance, by exhaustive search over the inside nodes.
+      std::vector<std::uint64_t> in;
+      for (std::uint64_t i = 0; i < n; ++i)
+        if (level[i] <= 0) in.push_back(i);
+      std::uint64_t pairs = 0, worse = 0, above = 0;
+      for (std::uint64_t x = 0; x < n; ++x) {
+        const double fx = f.value()[x];
+        double snapped = kInf;
+        for (std::uint64_t p : in) snapped = std::min(snapped, node_distance(g, x, p, w));
+        above += !(fx <= snapped * (1 + kFloatRounding));
+        for (std::uint64_t y = x + 1; y < n; ++y, ++pairs) {
+          const double fy = f.value()[y];
+          worse += std::abs(fx - fy) >
+                   node_distance(g, x, y, w) + kFloatRounding * (std::abs(fx) + std::abs(fy));
+        }
+      }
+      INFO("D = " << g.dim() << ", kind " << kind << ": " << worse << " of " << pairs
+                  << " pairs break the bound, " << above
+                  << " nodes above the inside-node distance");
+      CHECK(worse == 0);
+      CHECK(above == 0);
+    }
+}
+
+TEST_CASE(
+    "region_distance_field: against the analytic ball and box, within the bounds of the point "
+    "set") {
+  // f = d(x, S). Below: every crossing lies within eps_c (measured: its distance from the
+  // true boundary) of Omega and inside nodes are in Omega, so f >= f* - eps_c. Above: the
+  // nearest point of Omega lies in a cell that holds a point of S (the regions are larger
+  // than a cell), so f <= f* + delta; where the boundary is flat on the scale of a cell its
+  // section through the cell is the convex hull of that cell's crossings, within
+  // delta / sqrt 2 of one of them (Jung), so f <= f* + delta / sqrt 2 + eps_c.
+  std::mt19937_64 rng(8);
+  const std::vector<std::vector<int>> shapes = {{121, 97}, {41, 37, 45}, {19, 23, 21, 17}};
+  std::uniform_real_distribution<double> spread(0.8, 1.2);
+  for (const auto& counts : shapes)
+    for (int kind = 0; kind < 2; ++kind) {
+      // Weighted extents within 20 % of each other, so that the region spans many cells on
+      // every axis.
+      const auto w = vec(random_weights(rng, static_cast<int>(counts.size())));
+      fields::JointVector lo(w.size()), hi(w.size());
+      for (int k = 0; k < w.size(); ++k) {
+        lo[k] = -spread(rng) / w[k];
+        hi[k] = lo[k] + 3.0 * spread(rng) / w[k];
+      }
+      const auto grid = baker::make_grid(lo, hi, counts);
+      REQUIRE(grid.ok());
+      const baker::GridSpec& g = grid.value();
+      const Ball b = random_ball(rng, g, w);
+      Box box{b.c, fields::JointVector(g.dim()), w};
+      for (int k = 0; k < g.dim(); ++k) box.half[k] = 0.7 * b.eps / w[k];
+      const auto exact = [&](const double* q) {
+        return kind == 0 ? b.r(q) - b.eps : box.distance(q);
+      };
+      const std::uint64_t n = g.node_count();
+      std::vector<double> level(n), q(static_cast<std::size_t>(g.dim()));
       for (std::uint64_t i = 0; i < n; ++i) {
         g.node(i, q.data());
-        double exact = box.distance(q.data());
-        if (!signed_inside) exact = std::max(0.0, exact);
-        const double err = std::abs(f.value()[i] - exact) - 6e-8 * std::abs(exact);
-        // The piecewise-smooth bound: eps_c + delta min(1, delta / |f|), eps_c <= a_max.
-        const double bound =
-            a_max + delta * std::min(1.0, delta / std::max(std::abs(exact), 1e-300));
-        worst = std::max(worst, err / bound);
-        // Outside, facing one face, and 3 a_max or more (weighted) from the other faces: there
-        // the boundary is flat and the level linear around the crossings, so the crossings
-        // and the tangent plane are exact.
-        int out_axes = 0;
-        bool clear = true;
-        for (int k = 0; k < g.dim(); ++k) {
-          const double e = std::abs(q[k] - box.c[k]) - box.half[k];
-          out_axes += e > 0;
-          if (e <= 0 && w[k] * e > -3 * a_max) clear = false;
-        }
-        if (out_axes == 1 && clear) worst_face = std::max(worst_face, err);
+        level[i] = kind == 0 ? b.r(q.data()) - b.eps : box.level(q.data());
       }
-      INFO("D = " << g.dim() << " signed " << signed_inside << ": worst error / bound " << worst
-                  << ", worst error facing a face " << worst_face);
-      CHECK(worst <= 1.0);
-      CHECK(worst_face <= 1e-9);
+      // eps_c: the crossings' distance from the true boundary.
+      const auto s = sampled_set(g, level, w, true);
+      double eps_c = 0;
+      std::vector<double> p(static_cast<std::size_t>(g.dim()));
+      for (std::size_t i = 0; i < s.size(); i += p.size()) {
+        for (std::size_t k = 0; k < p.size(); ++k) p[k] = s[i + k] / w[static_cast<int>(k)];
+        eps_c = std::max(eps_c, exact(p.data()));  // inside nodes give <= 0
+      }
+      const double delta = cell_diagonal(g, w);
+      for (bool signed_inside : {false, true}) {
+        auto f = baker::region_distance_field(g, level, w, signed_inside, 2);
+        REQUIRE(f.ok());
+        double above = 0, below = 0;
+        for (std::uint64_t i = 0; i < n; ++i) {
+          g.node(i, q.data());
+          if (level[i] <= 0) continue;  // the outside; the inside is the same argument mirrored
+          const double e = f.value()[i] - exact(q.data());
+          const double r = kFloatRounding * f.value()[i];
+          above = std::max(above, e - r);
+          below = std::max(below, -e - r);
+        }
+        INFO("D = " << g.dim() << (kind ? " box" : " ball") << ", signed " << signed_inside
+                    << ": above by " << above / delta << " delta, below by " << below << " (eps_c "
+                    << eps_c << ")");
+        CHECK(below <= eps_c + 1e-12);
+        CHECK(above <= delta / std::sqrt(2.0) + eps_c);
+      }
     }
-  }
 }
 
-TEST_CASE("region_distance_field: second-order convergence, far below the node-snapped error") {
-  // The same weighted ball on grids refined by 2: the sub-cell error falls by ~4 (the bound
-  // delta^2 / (2 R) by exactly 4), while the transform of the inside nodes (the boundary
-  // snapped to nodes) stays at a fraction of delta.
+TEST_CASE("region_distance_field: first-order convergence, below the node-snapped error") {
+  // The same weighted ball on grids refined by 2: the point set's covering radius halves, so
+  // does the error, and it stays below the transform of the inside nodes alone (the boundary
+  // snapped to nodes).
   const auto w = vec({1.0, 2.5});
   const Ball b{vec({0.13, -0.07}), w, 0.9};
   double previous = 0;
   for (int n : {41, 81, 161, 321}) {
     auto g = baker::make_grid(vec({-1.5, -1.0}), vec({1.5, 1.0}), {n, n});
     REQUIRE(g.ok());
-    const auto e = ball_errors(g.value(), b, true, false);
-    // Node-snapped: squared transform of the inside-node mask.
-    std::vector<double> mask(g->node_count());
-    std::vector<double> q(2);
-    for (std::uint64_t i = 0; i < mask.size(); ++i) {
+    std::vector<double> level(g->node_count()), mask(level.size()), q(2);
+    for (std::uint64_t i = 0; i < level.size(); ++i) {
       g->node(i, q.data());
-      mask[i] = b.r(q.data()) <= b.eps ? 0.0 : kInf;
+      level[i] = b.r(q.data()) - b.eps;
+      mask[i] = level[i] <= 0 ? 0.0 : kInf;
     }
+    auto f = baker::region_distance_field(g.value(), level, w, false, 2);
     auto snapped = baker::squared_distance_transform(g.value(), mask, {w[0], w[1]}, 2);
+    REQUIRE(f.ok());
     REQUIRE(snapped.ok());
-    double snapped_err = 0;
+    double err = 0, snapped_err = 0;
     for (std::uint64_t i = 0; i < mask.size(); ++i) {
       g->node(i, q.data());
-      snapped_err = std::max(snapped_err, std::abs(std::sqrt(snapped.value()[i]) -
-                                                   std::max(0.0, b.r(q.data()) - b.eps)));
+      const double exact = std::max(0.0, b.r(q.data()) - b.eps);
+      err = std::max(err, std::abs(f.value()[i] - exact));
+      snapped_err = std::max(snapped_err, std::abs(std::sqrt(snapped.value()[i]) - exact));
     }
     const double delta = cell_diagonal(g.value(), w);
-    INFO("n = " << n << ": sub-cell max error " << e.max << " (" << e.max_over_bound
-                << " of delta^2/(2R)), node-snapped " << snapped_err << " = " << snapped_err / delta
-                << " delta");
-    CHECK(e.max_over_bound <= 1.0);
-    CHECK(e.max <= 0.05 * snapped_err);
-    if (previous > 0) CHECK(e.max <= 0.4 * previous);
-    previous = e.max;
+    INFO("n = " << n << ": max error " << err << " = " << err / delta << " delta, node-snapped "
+                << snapped_err << " = " << snapped_err / delta << " delta");
+    CHECK(err <= delta / std::sqrt(2.0));
+    CHECK(err < snapped_err);
+    if (previous > 0) CHECK(err <= 0.6 * previous);
+    previous = err;
   }
 }
 
