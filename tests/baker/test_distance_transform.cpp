@@ -312,17 +312,6 @@ double nearest_point(const baker::GridSpec& g, std::uint64_t x, const fields::Jo
   return std::sqrt(best);
 }
 
-// Weighted distance between nodes x and y.
-double node_distance(const baker::GridSpec& g, std::uint64_t x, std::uint64_t y,
-                     const fields::JointVector& w) {
-  std::vector<double> a(static_cast<std::size_t>(g.dim())), b(a.size());
-  g.node(x, a.data());
-  g.node(y, b.data());
-  double s = 0;
-  for (int k = 0; k < g.dim(); ++k) s += std::pow(w[k] * (a[k] - b[k]), 2);
-  return std::sqrt(s);
-}
-
 // Float32 storage: 2^-24 relative per value, and a margin for the double arithmetic.
 constexpr double kFloatRounding = 6e-8;
 
@@ -394,20 +383,28 @@ TEST_CASE(
       auto f = baker::region_distance_field(g, level, w, false, 2);
       REQUIRE(f.ok());
       const std::uint64_t n = level.size();
-      // The node-snapped distance, by exhaustive search over the inside nodes.
-      std::vector<std::uint64_t> in;
-      for (std::uint64_t i = 0; i < n; ++i)
-        if (level[i] <= 0) in.push_back(i);
+      const auto d = static_cast<std::size_t>(g.dim());
+      std::vector<double> u(n * d);  // weighted coordinates of every node
+      for (std::uint64_t i = 0; i < n; ++i) {
+        g.node(i, u.data() + i * d);
+        for (std::size_t k = 0; k < d; ++k) u[i * d + k] *= w[static_cast<int>(k)];
+      }
+      const auto dist = [&](std::uint64_t x, std::uint64_t y) {
+        double s2 = 0;
+        for (std::size_t k = 0; k < d; ++k) s2 += std::pow(u[x * d + k] - u[y * d + k], 2);
+        return std::sqrt(s2);
+      };
       std::uint64_t pairs = 0, worse = 0, above = 0;
       for (std::uint64_t x = 0; x < n; ++x) {
         const double fx = f.value()[x];
+        // The node-snapped distance, by exhaustive search over the inside nodes.
         double snapped = kInf;
-        for (std::uint64_t p : in) snapped = std::min(snapped, node_distance(g, x, p, w));
+        for (std::uint64_t p = 0; p < n; ++p)
+          if (level[p] <= 0) snapped = std::min(snapped, dist(x, p));
         above += !(fx <= snapped * (1 + kFloatRounding));
         for (std::uint64_t y = x + 1; y < n; ++y, ++pairs) {
           const double fy = f.value()[y];
-          worse += std::abs(fx - fy) >
-                   node_distance(g, x, y, w) + kFloatRounding * (std::abs(fx) + std::abs(fy));
+          worse += std::abs(fx - fy) > dist(x, y) + kFloatRounding * (std::abs(fx) + std::abs(fy));
         }
       }
       INFO("D = " << g.dim() << ", kind " << kind << ": " << worse << " of " << pairs
