@@ -1,11 +1,23 @@
 // Assessor-based tasks end to end: every shipped subject x task config bakes (one field per
-// arm for co-carrying) and verifies against the brute-force distance to its region; config
-// errors of the assessor keys; `csef score` on postures worked by hand.
+// arm for co-carrying), is a distance field (1-Lipschitz on every node pair within two
+// cells, never above the distance to the inside nodes) and verifies against the
+// brute-force distance to its region; the node of a former spurious pit; config errors of
+// the assessor keys; `csef score` on postures worked by hand.
 #include <catch2/catch.hpp>
 
+#include <array>
+#include <cmath>
+#include <random>
+
 #include "cli_harness.hpp"
+#include "csef/baker/distance_transform.hpp"
+#include "csef/baker/grid_spec.hpp"
 #include "csef/cli/bake_config.hpp"
+#include "csef/fields/rula_surrogate.hpp"
 #include "csef/formats/hdf5_io.hpp"
+#include "csef/metadata/attribute_names.hpp"
+#include "csef/metadata/attributes.hpp"
+#include "csef/metadata/csef_file.hpp"
 
 using namespace csef;
 using csef::test::csef_run;
@@ -16,6 +28,38 @@ using csef::test::source_path;
 using csef::test::write_text;
 
 namespace {
+
+// At every node of a baked assessor field: never above the distance to the nearest node
+// inside Omega (the region re-sampled from the file's metadata, its distance by the exact
+// squared transform of the inside nodes). The Lipschitz property on every pair within two
+// cells is csef verify's (checked below from its report).
+void check_below_inside_node_distance(const formats::FieldFile& file) {
+  const auto w = metadata::numbers_attribute(file, metadata::kWeights);
+  const auto tau = metadata::numbers_attribute(file, metadata::kTau);
+  const auto arm = metadata::arm_from_file(file);
+  const auto rula = metadata::rula_options_from_file(file);
+  REQUIRE(w.ok());
+  REQUIRE(tau.ok());
+  REQUIRE(arm.ok());
+  REQUIRE(rula.ok());
+  const auto* ul4 = std::get_if<fields::UpperLimb4>(&arm.value());
+  REQUIRE(ul4 != nullptr);
+  std::vector<runtime::Axis> axes;
+  for (const auto& a : file.axes) axes.push_back(a.axis);
+  const baker::GridSpec grid{axes};
+  std::vector<double> mask(grid.node_count());
+  fields::JointVector q(4);
+  for (std::uint64_t i = 0; i < mask.size(); ++i) {
+    grid.node(i, q.data());
+    mask[i] = fields::rula_level(*ul4, rula.value(), tau->front(), q) <= 0 ? 0.0 : INFINITY;
+  }
+  auto snapped = baker::squared_distance_transform(grid, mask, w.value(), 0);
+  REQUIRE(snapped.ok());
+  std::uint64_t above = 0;
+  for (std::uint64_t i = 0; i < mask.size(); ++i)
+    above += !(file.value.data[i] <= std::sqrt(snapped.value()[i]) * (1 + 6e-8));
+  CHECK(above == 0);
+}
 
 void bake_and_verify_subject(const std::string& subject) {
   const auto dir = scratch_dir("configs-" + subject);
@@ -46,10 +90,15 @@ void bake_and_verify_subject(const std::string& subject) {
       CHECK(std::get<std::string>(subj->value) == "S" + subject.substr(1));
       CHECK(std::get<std::string>(tsk->value).find(task == "carrying" ? "co-carrying" : task) !=
             std::string::npos);
+      check_below_inside_node_distance(file.value());
       auto verify = csef_run({"verify", f, "--samples", "400"});
       INFO(f << ": " << verify.out << verify.err);
       CHECK(verify.code == 0);
       CHECK(verify.out.find("brute-force distance to the assessor's region") != std::string::npos);
+      CHECK(verify.out.find("Lipschitz (weighted, node pairs within two cells): 0 of ") !=
+            std::string::npos);
+      CHECK(verify.out.find("0 beyond float rounding, 0 above the distance to the inside nodes") !=
+            std::string::npos);
     }
     if (task == "carrying") {
       // Joint-space fields of the mirrored left arm equal the right arm's: RULA scores the
@@ -73,6 +122,50 @@ TEST_CASE("subject S3: guidance, drilling and co-carrying bake and verify") {
   bake_and_verify_subject("s3");
 }
 
+TEST_CASE("s1_drilling: the node of a former spurious pit holds its distance") {
+  // q = (0.611, 0.625, 1.353, -0.371) scores 3.99 (tau 3.5), far from Omega; the sub-cell
+  // correction once gave it 0.018 while its neighbour one q1-cell away had 0.437. Needs the shipped
+  // 25^4 grid, whose node it is.
+  if (csef::test::kSanitized) return;
+  const auto dir = scratch_dir("assessor-pit");
+  const std::string out = (dir / "s1_drilling.h5").string();
+  REQUIRE(csef_run({"bake", source_path("configs/s1_drilling.ini"), "--out", out, "-q"}).code == 0);
+  auto file = formats::read_field(out);
+  REQUIRE(file.ok());
+  const std::array<double, 4> q = {0.611, 0.625, 1.353, -0.371};
+  // The posture is a node (to the printed digits).
+  std::uint64_t node = 0;
+  for (int k = 0; k < 4; ++k) {
+    const runtime::Axis& a = file->axes[static_cast<std::size_t>(k)].axis;
+    const double i = std::round((q[static_cast<std::size_t>(k)] - a.min) / a.spacing());
+    CHECK(std::abs(a.node(static_cast<int>(i)) - q[static_cast<std::size_t>(k)]) < 1e-3);
+    node = node * static_cast<std::uint64_t>(a.count) + static_cast<std::uint64_t>(i);
+  }
+  // Independently: the surrogate at 2000 random postures within 0.25 (weighted) of q is
+  // above tau, so the true distance there is at least about 0.25.
+  const auto arm = metadata::arm_from_file(file.value());
+  const auto rula = metadata::rula_options_from_file(file.value());
+  REQUIRE(arm.ok());
+  REQUIRE(rula.ok());
+  const auto* ul4 = std::get_if<fields::UpperLimb4>(&arm.value());
+  REQUIRE(ul4 != nullptr);
+  const std::array<double, 4> w = {1, 1, 1, 2};
+  std::mt19937_64 rng(10);
+  std::normal_distribution<double> gauss;
+  std::uniform_real_distribution<double> u(0, 1);
+  for (int s = 0; s < 2000; ++s) {
+    fields::JointVector p(4), dir4(4);
+    for (int k = 0; k < 4; ++k) dir4[k] = gauss(rng);
+    dir4 *= 0.25 * std::pow(u(rng), 0.25) / dir4.norm();
+    for (int k = 0; k < 4; ++k)
+      p[k] = q[static_cast<std::size_t>(k)] + dir4[k] / w[static_cast<std::size_t>(k)];
+    REQUIRE(fields::rula_level(*ul4, rula.value(), 3.5, p) > 0.0);
+  }
+  const double f = file->value.data[node];
+  INFO("f_e at the node: " << f);
+  CHECK(f > 0.25);
+}
+
 TEST_CASE("assessor configs: every bad input names the file, key and value") {
   const auto dir = scratch_dir("assessor-config");
   const std::string base =
@@ -93,14 +186,18 @@ TEST_CASE("assessor configs: every bad input names the file, key and value") {
   bad = base;
   bad.replace(bad.find("tau = 2.5\n"), 10, "");
   CHECK(error_of(bad) == "missing task.tau (the score threshold of the assessor's region)");
-  CHECK(error_of(base + "[assessor]\nwrist = 9\n") == "assessor.wrist = '9': '9' is out of range [1, 4]");
+  CHECK(error_of(base + "[assessor]\nwrist = 9\n") ==
+        "assessor.wrist = '9': '9' is out of range [1, 4]");
   CHECK(error_of(base + "[assessor]\nshoulder_raised = sometimes\n") ==
         "assessor.shoulder_raised = 'sometimes': 'sometimes' is not true or false");
-  CHECK(error_of(base + "[task]\nassessor = reba\n") == "task.assessor = 'reba': unknown assessor (expected rula)");
-  CHECK(error_of("[field]\nmodel = upper_limb4\n[task]\nregion = point\nq_opt = 0,0,0,0\ntau = 2.5\n") ==
+  CHECK(error_of(base + "[task]\nassessor = reba\n") ==
+        "task.assessor = 'reba': unknown assessor (expected rula)");
+  CHECK(error_of(
+            "[field]\nmodel = upper_limb4\n[task]\nregion = point\nq_opt = 0,0,0,0\ntau = 2.5\n") ==
         "task.tau = '2.5': only used with task.region = assessor or task.q_opt = assessor");
   CHECK(error_of("[field]\nmodel = planar2\n[task]\nregion = assessor\ntau = 2.5\n") ==
-        "field.model = 'planar2': the RULA assessor scores the 4-DoF upper limb only (use upper_limb4)");
+        "field.model = 'planar2': the RULA assessor scores the 4-DoF upper limb only (use "
+        "upper_limb4)");
   CHECK(error_of("[field]\nmodel = planar2\n[subject]\narm = both\n[task]\npreset = paper\n") ==
         "subject.arm = 'both': both arms need model upper_limb4");
   CHECK(error_of(base + "[task]\ntargets = 1, 2\n") ==
@@ -110,7 +207,8 @@ TEST_CASE("assessor configs: every bad input names the file, key and value") {
 TEST_CASE("q_opt from the assessor: a point region at the surrogate's minimum") {
   const auto dir = scratch_dir("assessor-qopt");
   const std::string cfg = write_text(dir / "c.ini",
-      "[field]\nmodel = upper_limb4\n[task]\nregion = point\nq_opt = assessor\n[grid]\npoints = 9\n");
+                                     "[field]\nmodel = upper_limb4\n[task]\nregion = point\nq_opt "
+                                     "= assessor\n[grid]\npoints = 9\n");
   const std::string out = (dir / "f.h5").string();
   REQUIRE(csef_run({"bake", cfg, "--out", out, "-q"}).code == 0);
   auto f = formats::read_field(out);
@@ -125,7 +223,8 @@ TEST_CASE("q_opt from the assessor: a point region at the surrogate's minimum") 
 }
 
 TEST_CASE("csef score: worked postures and bad input") {
-  // 30 deg flexion, elbow 80 deg: upper arm 2, lower arm 1, table A 2, grand 2 (RULA table A, docs/conventions.md).
+  // 30 deg flexion, elbow 80 deg: upper arm 2, lower arm 1, table A 2, grand 2 (RULA table A,
+  // docs/conventions.md).
   auto r = csef_run({"score", "--q", "0, pi/6, 0, -pi/18"});
   REQUIRE(r.code == 0);
   CHECK(r.out.find("upper arm 2 (position 2)") != std::string::npos);
@@ -143,7 +242,9 @@ TEST_CASE("csef score: worked postures and bad input") {
   CHECK(r.out.find("L1 0.36 m, L2 0.37 m") != std::string::npos);
   CHECK(r.out.find("wrist/arm 3") != std::string::npos);  // A 1 + muscle use 1 + force 1
   for (const auto& args : std::vector<std::vector<std::string>>{
-           {"score"}, {"score", "--q", "1,2,3"}, {"score", "--q", "a,b,c,d"},
+           {"score"},
+           {"score", "--q", "1,2,3"},
+           {"score", "--q", "a,b,c,d"},
            {"score", "--q", "0,0,0,0", "--model", "planar2"},
            {"score", "--q", "0,0,0,0", "--arm", "middle"},
            {"score", "--q", "0,0,0,0", "--subject", "/nonexistent.ini"}}) {

@@ -77,9 +77,13 @@ LipschitzReport check_lipschitz(const std::vector<runtime::Axis>& axes,
         rest /= static_cast<std::uint64_t>(axes[i].count);
       }
       const double fx = values[x];
+      // Nodes at least `reach` from every border (most of them) need no bounds test.
+      bool interior = true;
+      for (int i = 0; i < d && interior; ++i)
+        interior = ix[i] >= reach && ix[i] + reach < axes[i].count;
       for (const Offset& o : offsets) {
         bool in = true;
-        for (int i = 0; i < d && in; ++i) {
+        for (int i = 0; i < d && in && !interior; ++i) {
           const int j = ix[i] + o.step[i];
           in = j >= 0 && j < axes[i].count;
         }
