@@ -1,6 +1,6 @@
 // bake_level_region: the CSEF of a region given by a score, Omega = {q : level(q) <= 0}
 // (level = score - tau), for a whole grid: the level sampled at every node (OpenMP), then
-// the exact weighted distance transform with the sub-cell boundary
+// the exact weighted distance to the sampled region, inside nodes and edge crossings
 // (distance_transform_region.hpp). Used for regions that come from an assessor (RULA).
 #pragma once
 
