@@ -5,6 +5,7 @@
 // the assessor keys; `csef score` on postures worked by hand.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <random>
@@ -18,6 +19,7 @@
 #include "csef/metadata/attribute_names.hpp"
 #include "csef/metadata/attributes.hpp"
 #include "csef/metadata/csef_file.hpp"
+#include "csef/verify/region_verify.hpp"
 
 using namespace csef;
 using csef::test::csef_run;
@@ -164,6 +166,50 @@ TEST_CASE("s1_drilling: the node of a former spurious pit holds its distance") {
   const double f = file->value.data[node];
   INFO("f_e at the node: " << f);
   CHECK(f > 0.25);
+}
+
+TEST_CASE(
+    "verify_assessor_field: a pit fails the set and Lipschitz checks; no infinite tolerance "
+    "passes") {
+  const auto dir = scratch_dir("assessor-verify");
+  const std::string cfg = write_text(dir / "c.ini",
+                                     "[field]\nmodel = upper_limb4\n[task]\nregion = assessor\n"
+                                     "tau = 3.5\nweights = 1, 1, 1, 2\n[grid]\npoints = 9\n");
+  const std::string out = (dir / "f.h5").string();
+  REQUIRE(csef_run({"bake", cfg, "--out", out, "-q"}).code == 0);
+  auto file = formats::read_field(out);
+  REQUIRE(file.ok());
+  verify::RegionVerifyOptions o;
+  o.nodes = 300;
+  auto good = verify::verify_assessor_field(file.value(), o);
+  REQUIRE(good.ok());
+  CHECK(good->passed);
+  CHECK(good->lipschitz.violations == 0);
+  CHECK(good->set_mismatch == 0);
+  CHECK(std::isfinite(good->bound_above));
+  CHECK(good->bound_below <= good->a_max);
+
+  // A pit: the largest value halved. Its neighbours now differ from it by more than their
+  // distance, the worst pair holds it, and it is no longer the distance to the set.
+  auto& v = file->value.data;
+  const auto it = std::max_element(v.begin(), v.end());
+  const auto pit = static_cast<std::uint64_t>(it - v.begin());
+  *it *= 0.5f;
+  o.nodes = 20000;  // enough random nodes (with replacement) to draw the pit among 6561
+  auto bad = verify::verify_assessor_field(file.value(), o);
+  REQUIRE(bad.ok());
+  CHECK_FALSE(bad->passed);
+  CHECK(bad->lipschitz.violations > 0);
+  CHECK((bad->lipschitz.worst_a == pit || bad->lipschitz.worst_b == pit));
+  CHECK(bad->set_mismatch > 0);
+  *it *= 2.0f;
+
+  for (double t : {INFINITY, NAN}) {
+    o.tolerance = t;
+    auto r = verify::verify_assessor_field(file.value(), o);
+    REQUIRE(r.ok());
+    CHECK_FALSE(r->passed);
+  }
 }
 
 TEST_CASE("assessor configs: every bad input names the file, key and value") {

@@ -315,7 +315,8 @@ Result<RegionVerifyReport> verify_assessor_field(const formats::FieldFile& file,
 
   // An infinite bound or tolerance (a part of the region the grid does not resolve, absurd
   // input) never passes.
-  const bool finite = options.tolerance >= 0
+  const bool finite = std::isnan(options.tolerance) ? false
+                      : options.tolerance >= 0
                           ? std::isfinite(options.tolerance)
                           : std::isfinite(r.bound_above) && std::isfinite(r.bound_below);
   r.passed = finite && r.region_mismatch == 0 && r.inside_mismatch == 0 && r.set_mismatch == 0 &&
