@@ -37,7 +37,8 @@ int run_verify(const Args& args, std::ostream& out, std::ostream& err) {
       ("samples,n", po::value<std::string>()->default_value("20000"),
        "random points (and as many random cell midpoints)")
       ("tolerance,t", po::value<std::string>(),
-       "max |value error| (rad); default: half the weighted cell diagonal + float rounding")
+       "max |value error| (rad); default: half the weighted cell diagonal + float rounding "
+       "(assessor fields: the bounds derived in docs/distance_transform.md)")
       ("seed", po::value<std::string>()->default_value("1"), "random seed");
   po::positional_options_description pos;
   pos.add("file", 1);
