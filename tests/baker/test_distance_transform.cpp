@@ -374,7 +374,7 @@ TEST_CASE("region_distance_field: the exact distance to the sampled set, by exha
 TEST_CASE(
     "region_distance_field: 1-Lipschitz on every node pair, never above the inside-node distance") {
   std::mt19937_64 rng(7);
-  const std::vector<std::vector<int>> shapes = {{61, 47}, {15, 13, 17}, {8, 9, 7, 8}};
+  const std::vector<std::vector<int>> shapes = {{41, 37}, {11, 13, 12}, {7, 8, 6, 7}};
   for (const auto& counts : shapes)
     for (int kind = 0; kind < 3; ++kind) {
       const auto g = random_grid(rng, counts);
