@@ -210,6 +210,26 @@ TEST_CASE(
     REQUIRE(r.ok());
     CHECK_FALSE(r->passed);
   }
+
+  // The signed mode: minus the distance to the sampled complement inside, sqrt 2-Lipschitz
+  // across the boundary (docs/distance_transform.md); it verifies the same way.
+  const std::string signed_cfg =
+      write_text(dir / "s.ini",
+                 "[field]\nmodel = upper_limb4\nsigned = true\n[task]\nregion = assessor\n"
+                 "tau = 3.5\nweights = 1, 1, 1, 2\n[grid]\npoints = 9\n");
+  const std::string signed_out = (dir / "s.h5").string();
+  REQUIRE(csef_run({"bake", signed_cfg, "--out", signed_out, "-q"}).code == 0);
+  auto signed_file = formats::read_field(signed_out);
+  REQUIRE(signed_file.ok());
+  CHECK(*std::min_element(signed_file->value.data.begin(), signed_file->value.data.end()) < 0);
+  o.tolerance = -1;
+  o.nodes = 2000;
+  auto s = verify::verify_assessor_field(signed_file.value(), o);
+  REQUIRE(s.ok());
+  CHECK(s->passed);
+  CHECK(s->lipschitz.violations == 0);
+  CHECK(s->set_mismatch == 0);
+  CHECK(s->above_inside_nodes == 0);
 }
 
 TEST_CASE("assessor configs: every bad input names the file, key and value") {
