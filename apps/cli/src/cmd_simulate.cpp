@@ -14,7 +14,9 @@
 #include <hdf5.h>
 #include <hdf5_hl.h>
 
+#include "cmd_simulate_cocarrying.hpp"
 #include "command_line.hpp"
+#include "csef/cli/cocarrying_config.hpp"
 #include "csef/baker/bake_job.hpp"
 #include "csef/cli/figure_script.hpp"
 #include "csef/cli/path_output.hpp"
@@ -127,6 +129,10 @@ int run_simulate(const Args& args, std::ostream& out, std::ostream& err) {
     err << "csef simulate: " << line << "\n";
     return kExitBadInput;
   };
+  // The bimanual co-carrying scenario has its own config and outputs.
+  if (is_cocarrying_config(p.vm["config"].as<std::string>()))
+    return run_simulate_cocarrying(p.vm["config"].as<std::string>(), p.vm["out"].as<std::string>(),
+                                   !p.vm.count("no-figures"), out, err);
   Result<SimConfig> config = load_sim_config(p.vm["config"].as<std::string>());
   if (!config) return fail(config.error());
   const SimConfig& c = *config;
