@@ -8,6 +8,8 @@ set(_cli_tests cli_tests plan_cli_tests hardening_cli_tests)
 if(CSEF_BUILD_SIM)
   csef_add_test(simulate_cli_tests SOURCES test_simulate_cli.cpp LIBS csef_cli)
   list(APPEND _cli_tests simulate_cli_tests)
+  csef_add_test(cocarrying_cli_tests SOURCES test_cocarrying_cli.cpp LIBS csef_cli)
+  list(APPEND _cli_tests cocarrying_cli_tests)
 endif()
 # (An if(), not $<BOOL:...>: the sanitizer list "address,undefined" holds a comma, which a
 # generator expression would take as a second argument.)

@@ -141,29 +141,21 @@ Result<void> write_cocarrying_log(const std::string& path, const sim::Cocarrying
   return {};
 }
 
-// One subject's baked fields and its TSEF solvers (the planner's target postures).
+// One subject's TSEF solvers (the planner's target postures; no bake needed) and, later,
+// its baked fields.
 struct SubjectFields {
   runtime::AnyGrid grid[2];
   std::unique_ptr<fields::TsefSolver> ik[2];
 };
 
-Result<SubjectFields> subject_fields(const CocarryingSubject& subject, int grid_points) {
-  baker::BakeJob job = subject.field;
-  if (grid_points > 0) job.points.assign(4, grid_points);
-  baker::BakeOptions bo;
-  bo.quiet = true;
-  Result<std::vector<metadata::BakeProduct>> baked = metadata::csef_job_files(job, "", bo);
-  if (!baked) return make_error(subject.field.path + ": " + baked.error());
+Result<SubjectFields> subject_solvers(const CocarryingSubject& subject) {
+  const baker::BakeJob& job = subject.field;
   SubjectFields sf;
   // Winter's shoulder width, 0.259 of the height (Winter 2009, fig. 4.1).
   const double half_width = 0.5 * 0.259 * job.subject.height;
-  for (const metadata::BakeProduct& p : *baked) {
-    const int i = p.side == fields::Side::Left ? 0 : 1;
-    Result<runtime::AnyGrid> any = formats::to_runtime_grid(p.file);
-    if (!any) return make_error(subject.field.path + ": " + any.error());
-    if (!any->as<4>()) return make_error(subject.field.path + ": the CSEF grid is not 4-D");
-    sf.grid[i] = std::move(*any);
-    Result<fields::ArmModel> model = baker::arm_model(job, p.side);
+  for (fields::Side side : job.arms) {
+    const int i = side == fields::Side::Left ? 0 : 1;
+    Result<fields::ArmModel> model = baker::arm_model(job, side);
     if (!model) return make_error(subject.field.path + ": " + model.error());
     const auto* arm = std::get_if<fields::UpperLimb4>(&*model);
     if (!arm) return make_error(subject.field.path + ": not an upper_limb4 arm");
@@ -188,6 +180,24 @@ Result<SubjectFields> subject_fields(const CocarryingSubject& subject, int grid_
   return sf;
 }
 
+Result<void> bake_fields(const CocarryingSubject& subject, int grid_points, SubjectFields& sf) {
+  baker::BakeJob job = subject.field;
+  if (grid_points > 0) job.points.assign(4, grid_points);
+  baker::BakeOptions bo;
+  bo.quiet = true;
+  Result<std::vector<metadata::BakeProduct>> baked = metadata::csef_job_files(job, "", bo);
+  if (!baked) return make_error(subject.field.path + ": " + baked.error());
+  for (const metadata::BakeProduct& p : *baked) {
+    Result<runtime::AnyGrid> any = formats::to_runtime_grid(p.file);
+    if (!any) return make_error(subject.field.path + ": " + any.error());
+    if (!any->as<4>()) return make_error(subject.field.path + ": the CSEF grid is not 4-D");
+    sf.grid[p.side == fields::Side::Left ? 0 : 1] = std::move(*any);
+  }
+  if (!sf.grid[0].as<4>() || !sf.grid[1].as<4>())
+    return make_error(subject.field.path + ": needs arm = both");
+  return {};
+}
+
 }  // namespace
 
 int run_simulate_cocarrying(const std::string& config_path, const std::filesystem::path& dir,
@@ -199,6 +209,22 @@ int run_simulate_cocarrying(const std::string& config_path, const std::filesyste
   Result<CocarryingConfig> config = load_cocarrying_config(config_path);
   if (!config) return fail(config.error());
   const CocarryingConfig& c = *config;
+  // Every subject's arms and every start posture before anything is baked or written.
+  std::vector<SubjectFields> subject_data;
+  std::vector<std::array<sim::Vector4, 2>> start_postures;  // subject x object x start
+  for (const CocarryingSubject& subject : c.subjects) {
+    Result<SubjectFields> sf = subject_solvers(subject);
+    if (!sf) return fail(sf.error());
+    for (const CocarryingObject& object : c.objects)
+      for (const CocarryingStart& start : c.starts) {
+        Result<std::array<sim::Vector4, 2>> q0 = sim::cocarrying_start(
+            *sf->ik[0], *sf->ik[1], start.center, object.width, start.tilt, start.turn, start.q);
+        if (!q0)
+          return fail(subject.name + "_" + object.name + "_" + start.name + ": " + q0.error());
+        start_postures.push_back(*q0);
+      }
+    subject_data.push_back(std::move(*sf));
+  }
   std::error_code ec;
   std::filesystem::create_directories(dir / "trials", ec);
   if (ec || !std::filesystem::is_directory(dir / "trials"))
@@ -212,9 +238,11 @@ int run_simulate_cocarrying(const std::string& config_path, const std::filesyste
   std::vector<Row> rows;
   std::ostringstream series;
   series << "trial,subject,method,time,surrogate,f_e,hand_x,hand_y,hand_z\n";
-  for (const CocarryingSubject& subject : c.subjects) {
-    Result<SubjectFields> sf = subject_fields(subject, c.grid_points);
-    if (!sf) return fail(sf.error());
+  std::size_t next_start = 0;
+  for (std::size_t si = 0; si < c.subjects.size(); ++si) {
+    const CocarryingSubject& subject = c.subjects[si];
+    SubjectFields* sf = &subject_data[si];
+    if (Result<void> b = bake_fields(subject, c.grid_points, *sf); !b) return fail(b.error());
     const runtime::Grid<4>& gl = *sf->grid[0].as<4>();
     const runtime::Grid<4>& gr = *sf->grid[1].as<4>();
     for (const CocarryingObject& object : c.objects) {
@@ -229,11 +257,9 @@ int run_simulate_cocarrying(const std::string& config_path, const std::filesyste
         spec.human.body_mass = subject.body_mass;
         spec.object_depth = object.depth;
         spec.plant.hand_load = 0.5 * object.human_share * object.mass * 9.81;
-        Result<std::array<sim::Vector4, 2>> q0 = sim::cocarrying_start(
-            *sf->ik[0], *sf->ik[1], start.center, object.width, start.tilt, start.turn, start.q);
-        if (!q0) return fail(spec.name + ": " + q0.error());
-        spec.q_start_left = (*q0)[0];
-        spec.q_start_right = (*q0)[1];
+        spec.q_start_left = start_postures[next_start][0];
+        spec.q_start_right = start_postures[next_start][1];
+        ++next_start;
         spec.target_left = c.target + Eigen::Vector3d(0.0, 0.5 * object.width, 0.0);
         spec.target_right = c.target - Eigen::Vector3d(0.0, 0.5 * object.width, 0.0);
         for (sim::Method m : {sim::Method::Csef, sim::Method::Ptp}) {

@@ -1,0 +1,86 @@
+// csef simulate with a co-carrying config: one trial end to end (logs of both arms, the
+// Table II files), the shipped config parses, and bad co-carrying configs give one clear
+// line and exit 2 without output.
+#include <catch2/catch.hpp>
+
+#include "cli_harness.hpp"
+#include "csef/cli/cocarrying_config.hpp"
+
+using namespace csef;
+
+namespace {
+std::string cocarry_config(const std::filesystem::path& dir, const std::string& extra = "") {
+  return test::write_text(dir / "co.ini",
+                          "[simulation]\nscenario = cocarrying\ngrid_points = 7\nhold_time = 0.5\n"
+                          "[subject.S1]\nfield = " +
+                              test::source_path("configs/s1_carrying.ini") +
+                              "\n[object.A]\nwidth = 0.4\ndepth = 0.35\n"
+                              "[start.a]\ncenter = 0.35, 0, -0.25\n" +
+                              extra);
+}
+}  // namespace
+
+TEST_CASE("csef simulate runs a one-trial co-carrying scenario", "[sim][cli][cocarrying]") {
+  const auto dir = test::scratch_dir("cocarry_tiny");
+  const test::Run r = test::csef_run(
+      {"simulate", cocarry_config(dir), "--out", (dir / "out").string(), "--no-figures"});
+  INFO(r.err);
+  REQUIRE(r.code == 0);
+  CHECK(std::filesystem::exists(dir / "out/trials/S1_A_a_csef.h5"));
+  CHECK(std::filesystem::exists(dir / "out/trials/S1_A_a_ptp.h5"));
+  std::ifstream csv(dir / "out/summary.csv");
+  std::stringstream text;
+  text << csv.rdbuf();
+  CHECK(test::line_count(text.str()) == 5);  // header + two methods x two arms
+  std::ifstream t2(dir / "out/table2.csv");
+  std::stringstream t2text;
+  t2text << t2.rdbuf();
+  CHECK(test::line_count(t2text.str()) == 5);  // header + two methods x two arms
+  CHECK(t2text.str().find("S1,csef,left") != std::string::npos);
+  CHECK(std::filesystem::exists(dir / "out/table2.md"));
+  CHECK(r.out.find("reduction, paper") != std::string::npos);
+}
+
+TEST_CASE("Shipped co-carrying config parses", "[sim][cli][cocarrying]") {
+  const std::string path = test::source_path("configs/sim_cocarrying.ini");
+  CHECK(cli::is_cocarrying_config(path));
+  auto c = cli::load_cocarrying_config(path);
+  INFO(c.error());
+  REQUIRE(c.ok());
+  CHECK(c->subjects.size() == 2);
+  CHECK(c->objects.size() == 2);
+  CHECK(c->starts.size() == 3);
+}
+
+TEST_CASE("Bad co-carrying configs: one line, exit 2, nothing written", "[sim][cli][cocarrying]") {
+  const auto dir = test::scratch_dir("cocarry_bad");
+  const std::pair<std::string, std::string> cases[] = {
+      {"[object.B]\nwidht = 0.4\n", "unknown key 'object.B.widht' (an object has width"},
+      {"[object.C]\nwidth = 0.01\n", "object.C.width = '0.01': must be >= 0.05"},
+      {"[object.C]\nhuman_share = 1.5\n", "object.C.human_share = '1.5': must be <= 1"},
+      {"[start.b]\ncenter = 0.3, 0\n", "start.b.center = '0.3, 0': needs 3 comma-separated"},
+      {"[robot]\nbase_right = 0, -0.25, 0\n", "the two Panda bases must be at least 0.2 m apart"},
+      {"[human]\nstiffnes = 3\n", "unknown key 'human.stiffnes'"},
+      {"[simulation]\nseed = 3\n", "unknown key 'simulation.seed'"},
+      {"[start.far]\ncenter = 2, 0, 0\n", "start: the left hand cannot reach its handle"},
+  };
+  for (const auto& [extra, message] : cases) {
+    const auto out = dir / "out";
+    const test::Run r = test::csef_run(
+        {"simulate", cocarry_config(dir, extra), "--out", out.string(), "--no-figures"});
+    INFO(extra << " -> " << r.err);
+    CHECK(r.code == 2);
+    CHECK(test::line_count(r.err) == 1);
+    CHECK(r.err.find(message) != std::string::npos);
+  }
+  // A single-arm bake config: co-carrying needs one field per arm.
+  const std::string single = test::write_text(
+      dir / "single.ini", "[simulation]\nscenario = cocarrying\n[subject.S1]\nfield = " +
+                              test::source_path("configs/s1_guidance.ini") +
+                              "\n[object.A]\nwidth = 0.4\n[start.a]\ncenter = 0.3, 0, -0.3\n");
+  const test::Run r = test::csef_run({"simulate", single, "--out", (dir / "o2").string()});
+  CHECK(r.code == 2);
+  CHECK(test::line_count(r.err) == 1);
+  CHECK(r.err.find("co-carrying needs arm = both") != std::string::npos);
+  CHECK_FALSE(std::filesystem::exists(dir / "o2"));
+}
