@@ -9,6 +9,7 @@
 #include "csef/cli/bake_config.hpp"
 #include "csef/cli/experiment_config.hpp"
 #ifdef CSEF_HAVE_SIM
+#include "csef/cli/cocarrying_config.hpp"
 #include "csef/cli/sim_config.hpp"
 #endif
 #include "csef/formats/hdf5_io.hpp"
@@ -164,8 +165,9 @@ TEST_CASE("every config in configs/ loads") {
     if (entry.path().filename().string().rfind("sim_", 0) == 0) {
 #ifdef CSEF_HAVE_SIM
       auto s = cli::load_sim_config(entry.path().string());
-      loads = loads || s.ok();
-      why += " / " + s.error();
+      auto co = cli::load_cocarrying_config(entry.path().string());
+      loads = loads || s.ok() || co.ok();
+      why += " / " + s.error() + " / " + co.error();
 #else
       continue;  // csef simulate is not built
 #endif
