@@ -72,6 +72,7 @@ TEST_CASE("Bad co-carrying configs: one line, exit 2, nothing written", "[sim][c
     CHECK(r.code == 2);
     CHECK(test::line_count(r.err) == 1);
     CHECK(r.err.find(message) != std::string::npos);
+    CHECK_FALSE(std::filesystem::exists(out));
   }
   // A single-arm bake config: co-carrying needs one field per arm.
   const std::string single = test::write_text(
