@@ -16,8 +16,8 @@
 
 #include "cmd_simulate_cocarrying.hpp"
 #include "command_line.hpp"
-#include "csef/cli/cocarrying_config.hpp"
 #include "csef/baker/bake_job.hpp"
+#include "csef/cli/cocarrying_config.hpp"
 #include "csef/cli/figure_script.hpp"
 #include "csef/cli/path_output.hpp"
 #include "csef/cli/sim_config.hpp"
