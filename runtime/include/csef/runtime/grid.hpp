@@ -6,6 +6,7 @@
 // API CONTRACT (implementation owned by runtime/; see docs/runtime.md for the rules):
 //   * Memory layout: row-major, axis 0 slowest, axis D-1 fastest (the HDF5 dataset order).
 //   * values: one float per node. gradients: empty, or D floats per node (node-major).
+//     (With gradients, the grid also keeps an interleaved copy for the Hermite kernel.)
 //   * Out of bounds: q is clamped to the box; value = f(qc) + grad f(qc) . (q - qc);
 //     gradient = grad f(qc); status OutOfBounds.
 //   * NaN/inf coordinate: value = max node value, gradient = 0, status InvalidInput.
@@ -85,13 +86,17 @@ class Grid {
   }
 
   // The query path: one bounds test per axis, then the in-box kernel (hot), or the cold
-  // path for everything unusual: out of bounds, NaN/inf, empty grid.
+  // path for everything unusual: out of bounds, NaN/inf, empty grid. The multilinear path is
+  // force-inlined into the caller (small); the Hermite path is one call into the library
+  // (hermite_query, compiled there with its kernel flattened), so neither depends on how
+  // much inlining budget the caller's translation unit has left.
   template <bool kHermite>
   Sample<D> evaluate(const Point& q) const noexcept;
   template <bool kHermite>
   Sample<D> interior(const Point& q) const noexcept;
   template <bool kHermite>
   Sample<D> evaluate_outside(const Point& q) const noexcept;
+  Sample<D> hermite_query(const Point& q) const noexcept;
 
   // Box bounds for the fast-path test. An empty grid's box, default-constructed or moved
   // from, is inverted (+inf, -inf): every query of it fails the test and reaches the cold
@@ -123,12 +128,19 @@ class Grid {
   std::array<Axis, D> axes_{};
   Box box_;
   std::array<std::size_t, D> strides_{};
+  std::array<std::size_t, D> record_strides_{};  // (D + 1) * strides_: floats in records_
   std::array<double, D> inv_spacing_{};
   std::array<double, D> spacing_{};
   std::array<double, D> x_max_{};   // count - 1: the largest cell coordinate
   std::array<int, D> last_cell_{};  // count - 2: the largest cell index
   std::vector<float> values_;
   std::vector<float> gradients_;
+  // The Hermite kernel's layout, converted from values_ and gradients_ at create(): one
+  // record (f, g_0, ..., g_{D-1}) per node, so a query reads 2^D contiguous records instead
+  // of two arrays; plus one float of padding for the kernel's pair loads (D even). Empty
+  // without gradients. values_ and gradients_ stay as given (the file layout, which the
+  // accessors return and the multilinear kernel reads).
+  std::vector<float> records_;
   double max_value_ = 0.0;
   Interpolation mode_ = Interpolation::Multilinear;
 };

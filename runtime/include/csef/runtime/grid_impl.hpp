@@ -3,6 +3,8 @@
 // Grid<1..7> are explicitly instantiated in libcsef_runtime (src/grid.cpp) and declared
 // extern below, so consumers do not recompile the kernels; the code stays here so that the
 // hot path is visible to the compiler in the library and header-only use remains possible.
+// Only the multilinear query path is inline (and forced inline, whatever the caller's
+// inlining budget); the Hermite query is called into the library (hermite_query).
 #pragma once
 
 #include <algorithm>
@@ -54,17 +56,27 @@ Result<Grid<D>> Grid<D>::create(const std::array<Axis, D>& axes, std::vector<flo
     grid.last_cell_[k] = axes[k].count - 2;
   }
   grid.max_value_ = static_cast<double>(*std::max_element(values.begin(), values.end()));
+  for (int k = 0; k < D; ++k) grid.record_strides_[k] = grid.strides_[k] * (D + 1);
+  if (!gradients.empty()) {
+    const std::size_t n = values.size();
+    grid.records_.assign(n * (D + 1) + 1, 0.0f);  // + 1: the padding lane of the last record
+    for (std::size_t i = 0; i < n; ++i) {
+      float* r = grid.records_.data() + i * (D + 1);
+      r[0] = values[i];
+      for (int k = 0; k < D; ++k) r[k + 1] = gradients[i * D + k];
+    }
+  }
   grid.values_ = std::move(values);
   grid.gradients_ = std::move(gradients);
   return grid;
 }
 
-// The query path is `inline` so that, despite the extern instantiations below, callers'
-// compilers can inline it into their control loops (no call, and independent queries
-// overlap in the CPU); everything else stays in the library.
+// The multilinear query path is force-inlined so that, despite the extern instantiations
+// below, it lands in the caller's control loop (no call, and independent queries overlap in
+// the CPU) even in a translation unit where GCC's inline-unit-growth limit is reached.
 template <int D>
 template <bool kHermite>
-inline Sample<D> Grid<D>::evaluate(const Point& q) const noexcept {
+[[gnu::always_inline]] inline Sample<D> Grid<D>::evaluate(const Point& q) const noexcept {
   // One test per axis covers out of bounds and NaN (which fails both comparisons), and an
   // empty grid (inverted box). Combined without branches; one well-predicted branch.
   int outside = 0;
@@ -96,12 +108,10 @@ template <bool kHermite>
   Sample<D> s;
   s.status = Status::Ok;
   if constexpr (kHermite) {
-    std::array<detail::HermiteBasis, D> basis;
-    for (int k = 0; k < D; ++k) basis[k] = detail::hermite_basis(t[k], spacing_[k]);
-    const detail::HermitePartial<D, 0> r = detail::reduce_hermite<D, 0>(
-        values_.data(), gradients_.data(), node, strides_.data(), basis.data());
-    s.value = r.a;
-    for (int k = 0; k < D; ++k) s.gradient[k] = r.da[k] * inv_spacing_[k];
+    std::array<double, D> dt;
+    s.value = detail::hermite_cell<D>(records_.data() + node * (D + 1), record_strides_.data(),
+                                      t.data(), spacing_.data(), dt.data());
+    for (int k = 0; k < D; ++k) s.gradient[k] = dt[k] * inv_spacing_[k];
   } else {
     std::array<double, D> dt;
     s.value = detail::reduce_linear<D>(values_.data() + node, strides_.data(), t.data(), dt.data());
@@ -135,19 +145,28 @@ template <bool kHermite>
   return s;
 }
 
+// The Hermite query, compiled in the library (extern template below) with the whole kernel
+// flattened into it: straight-line code for the given D, and a caller pays one call.
 template <int D>
-inline Sample<D> Grid<D>::sample(const Point& q) const noexcept {
-  return mode_ == Interpolation::CubicHermite ? evaluate<true>(q) : evaluate<false>(q);
+[[gnu::flatten]] Sample<D> Grid<D>::hermite_query(const Point& q) const noexcept {
+  return evaluate<true>(q);
 }
 
 template <int D>
-inline Sample<D> Grid<D>::sample_multilinear(const Point& q) const noexcept {
+[[gnu::always_inline]] inline Sample<D> Grid<D>::sample(const Point& q) const noexcept {
+  return mode_ == Interpolation::CubicHermite ? hermite_query(q) : evaluate<false>(q);
+}
+
+template <int D>
+[[gnu::always_inline]] inline Sample<D> Grid<D>::sample_multilinear(const Point& q) const noexcept {
   return evaluate<false>(q);
 }
 
+// records_ is empty exactly when gradients_ is (create() builds one from the other; a
+// moved-from grid has neither, and its inverted box sends it to the NotLoaded path).
 template <int D>
-inline Sample<D> Grid<D>::sample_hermite(const Point& q) const noexcept {
-  return gradients_.empty() ? evaluate<false>(q) : evaluate<true>(q);
+[[gnu::always_inline]] inline Sample<D> Grid<D>::sample_hermite(const Point& q) const noexcept {
+  return records_.empty() ? evaluate<false>(q) : hermite_query(q);
 }
 
 template <int D>

@@ -16,81 +16,146 @@
 // space without cross terms (e.g. any sum of 1-D cubics); the price is O(h^2) accuracy on
 // cross terms such as x*y instead of O(h^4). See docs/runtime.md.
 //
-// Evaluation is a depth-first reduction, axis D-1 innermost, in forward mode like the
-// linear kernel. A partial over axes K..D-1 carries the accumulator `a` (the f slot plus
-// the g_j slots of the reduced axes, which from then on have the same phi weights) with its
-// derivatives d a / d t_m (m >= K), and the still pending slots g_j (j < K) with theirs.
+// Evaluation. Every node is one record of D + 1 floats, (f, g_0, ..., g_{D-1}) (the grid
+// converts the file's separate value and gradient arrays to this interleaved layout once, at
+// create()), so a cell's data is 2^D records and a record is one or two cache lines at most.
+// Written per record slot ("lane" l = 0 for f, l = j + 1 for g_j), H is a sum over lanes of
+// tensor products, and along every axis k each lane is reduced with its own weights: phi on
+// every lane but g_k's, which takes h_k psi. The lanes are independent, so the reduction runs
+// on all of them at once, two doubles per SSE2 register (lane pairs (0,1), (2,3), ...), the
+// same straight-line forward-mode reduction as the linear kernel: a partial over axes K..D-1
+// carries the lane vector and its derivatives d/dt_m, m >= K. Value and gradient are the lane
+// sums at the end (a padding lane, present when D + 1 is odd, is left out of them).
+//
+// Since phi_0 = 1 - phi_1, a phi lane reduces as A + phi_1 (B - A) with t-derivative
+// phi_1' (B - A): the difference is shared, as in the lerp. The psi lane is rewritten the
+// same way, h (psi_0 A + psi_1 B) = alpha A + beta (B - A) with alpha = h (psi_0 + psi_1),
+// beta = h psi_1, so the one lane pair holding it costs a single extra multiply.
 #pragma once
 
 #include <array>
 #include <cstddef>
+#include <utility>
+
+#include "csef/runtime/detail/linear_kernel.hpp"
 
 namespace csef::runtime::detail {
 
-/// Cubic Hermite basis of one axis at t, and its t-derivatives. s0, s1, ds0, ds1 already
-/// carry the factor h (spacing) that turns a q-derivative into a t-derivative.
-struct HermiteBasis {
-  double p0, p1, s0, s1;
-  double dp0, dp1, ds0, ds1;
+/// Floats per node record: f and the D gradient components.
+template <int D>
+inline constexpr int kHermiteLanes = D + 1;
+/// Lane pairs per record (the last one half padding when D + 1 is odd).
+template <int D>
+inline constexpr int kHermitePairs = (D + 2) / 2;
+
+/// Weights of one axis at local coordinate t (spacing h). For the phi lanes: phi_1 and
+/// dphi_1/dt. For the lane pair that holds g_k (pair (k + 1) / 2): per-lane alpha, beta and
+/// their t-derivatives gamma, delta, with the phi lane of that pair at (1, phi_1, 0, phi_1').
+struct HermiteAxis {
+  double phi1, dphi1;
+  Pair alpha, beta, gamma, delta;
 };
 
-inline HermiteBasis hermite_basis(double t, double h) noexcept {
+template <int k>
+[[gnu::always_inline]] inline HermiteAxis hermite_axis(double t, double h) noexcept {
   const double u = 1.0 - t;
-  const double t2 = t * t;
-  const double u2 = u * u;
-  HermiteBasis b;
-  b.p0 = (1.0 + 2.0 * t) * u2;
-  b.p1 = t2 * (3.0 - 2.0 * t);
-  b.s0 = h * t * u2;
-  b.s1 = -h * t2 * u;
-  b.dp1 = 6.0 * t * u;
-  b.dp0 = -b.dp1;
-  b.ds0 = h * u * (1.0 - 3.0 * t);
-  b.ds1 = h * t * (3.0 * t - 2.0);
-  return b;
+  HermiteAxis w;
+  w.phi1 = t * t * (3.0 - 2.0 * t);
+  w.dphi1 = 6.0 * t * u;
+  const double a = h * t * u * (u - t);      // h (psi_0 + psi_1)
+  const double b = -h * t * t * u;           // h psi_1
+  const double c = h * (1.0 - 6.0 * t * u);  // h (psi_0' + psi_1')
+  const double d = h * t * (3.0 * t - 2.0);  // h psi_1'
+  if constexpr ((k + 1) % 2 == 1) {          // g_k in lane 1 of its pair
+    w.alpha = Pair{1.0, a};
+    w.beta = Pair{w.phi1, b};
+    w.gamma = Pair{0.0, c};
+    w.delta = Pair{w.dphi1, d};
+  } else {  // g_k in lane 0 of its pair
+    w.alpha = Pair{a, 1.0};
+    w.beta = Pair{b, w.phi1};
+    w.gamma = Pair{c, 0.0};
+    w.delta = Pair{d, w.dphi1};
+  }
+  return w;
 }
 
-/// Partial result after reducing axes K..D-1 (index m - K for axis m in dt arrays).
+/// The partial result after reducing axes K..D-1: lane pairs and their derivatives d/dt_m
+/// (index m - K).
 template <int D, int K>
 struct HermitePartial {
-  double a;                                     // f slot + merged g_j slots, j >= K
-  std::array<double, D - K> da;                 // d a / d t_m
-  std::array<double, K> g;                      // pending slot g_j, j < K
-  std::array<std::array<double, D - K>, K> dg;  // d g_j / d t_m
+  std::array<Pair, kHermitePairs<D>> v;
+  std::array<std::array<Pair, kHermitePairs<D>>, D - K> d;
 };
 
-/// Reduces the sub-cube whose first node is `node` over axes K..D-1. `values` has one
-/// float per node, `grads` D floats per node.
+/// Reduces the sub-cube of records starting at `r` over axes K..D-1. `stride[k]` is the
+/// record stride of axis k in floats ((D + 1) times the node stride).
 template <int D, int K>
-inline HermitePartial<D, K> reduce_hermite(const float* values, const float* grads,
-                                           std::size_t node, const std::size_t* stride,
-                                           const HermiteBasis* basis) noexcept {
+[[gnu::always_inline]] inline HermitePartial<D, K> reduce_hermite(const float* r,
+                                                                  const std::size_t* stride,
+                                                                  const HermiteAxis* w) noexcept {
+  constexpr int P = kHermitePairs<D>;
   if constexpr (K == D) {
-    HermitePartial<D, K> r;
-    r.a = static_cast<double>(values[node]);
-    const float* g = grads + node * D;
-    for (int j = 0; j < D; ++j) r.g[j] = static_cast<double>(g[j]);
-    return r;
+    HermitePartial<D, K> out;
+    for (int p = 0; p < P; ++p) out.v[p] = load_pair(r + 2 * p);
+    return out;
   } else {
-    const HermitePartial<D, K + 1> A = reduce_hermite<D, K + 1>(values, grads, node, stride, basis);
-    const HermitePartial<D, K + 1> B =
-        reduce_hermite<D, K + 1>(values, grads, node + stride[K], stride, basis);
-    const HermiteBasis& w = basis[K];
-    HermitePartial<D, K> r;
-    // Axis K's own slot g_K gets the psi weights and joins the accumulator.
-    r.a = w.p0 * A.a + w.p1 * B.a + w.s0 * A.g[K] + w.s1 * B.g[K];
-    r.da[0] = w.dp0 * A.a + w.dp1 * B.a + w.ds0 * A.g[K] + w.ds1 * B.g[K];
+    const HermitePartial<D, K + 1> a = reduce_hermite<D, K + 1>(r, stride, w);
+    const HermitePartial<D, K + 1> b = reduce_hermite<D, K + 1>(r + stride[K], stride, w);
+    const HermiteAxis& x = w[K];
+    constexpr int kPsi = (K + 1) / 2;  // the pair holding g_K
+    HermitePartial<D, K> out;
+    for (int p = 0; p < P; ++p) {
+      const Pair diff = b.v[p] - a.v[p];
+      if (p == kPsi) {
+        out.v[p] = x.alpha * a.v[p] + x.beta * diff;
+        out.d[0][p] = x.gamma * a.v[p] + x.delta * diff;
+      } else {
+        out.v[p] = a.v[p] + x.phi1 * diff;
+        out.d[0][p] = x.dphi1 * diff;
+      }
+    }
     for (int m = 0; m < D - K - 1; ++m) {
-      r.da[m + 1] = w.p0 * A.da[m] + w.p1 * B.da[m] + w.s0 * A.dg[K][m] + w.s1 * B.dg[K][m];
+      for (int p = 0; p < P; ++p) {
+        const Pair diff = b.d[m][p] - a.d[m][p];
+        out.d[m + 1][p] =
+            p == kPsi ? x.alpha * a.d[m][p] + x.beta * diff : a.d[m][p] + x.phi1 * diff;
+      }
     }
-    // Pending slots of the outer axes get phi weights along axis K.
-    for (int j = 0; j < K; ++j) {
-      r.g[j] = w.p0 * A.g[j] + w.p1 * B.g[j];
-      r.dg[j][0] = w.dp0 * A.g[j] + w.dp1 * B.g[j];
-      for (int m = 0; m < D - K - 1; ++m) r.dg[j][m + 1] = w.p0 * A.dg[j][m] + w.p1 * B.dg[j][m];
-    }
-    return r;
+    return out;
   }
+}
+
+/// Sum of the D + 1 record lanes of a lane-pair vector (the padding lane left out).
+template <int D>
+[[gnu::always_inline]] inline double lane_sum(
+    const std::array<Pair, kHermitePairs<D>>& v) noexcept {
+  double s = v[0][0] + v[0][1];
+  for (int p = 1; p < kHermitePairs<D>; ++p) {
+    s += v[p][0];
+    if (2 * p + 1 < kHermiteLanes<D>) s += v[p][1];
+  }
+  return s;
+}
+
+template <int D, int... k>
+[[gnu::always_inline]] inline void fill_hermite_axes(HermiteAxis* w, const double* t,
+                                                     const double* h,
+                                                     std::integer_sequence<int, k...>) noexcept {
+  ((w[k] = hermite_axis<k>(t[k], h[k])), ...);
+}
+
+/// Value and t-space gradient of the cubic Hermite interpolant of the cell whose first
+/// record is `r` (interleaved records; `stride` in floats), local coordinates t, spacings h.
+template <int D>
+[[gnu::always_inline]] inline double hermite_cell(const float* r, const std::size_t* stride,
+                                                  const double* t, const double* h,
+                                                  double* dt) noexcept {
+  std::array<HermiteAxis, D> w;
+  fill_hermite_axes<D>(w.data(), t, h, std::make_integer_sequence<int, D>{});
+  const HermitePartial<D, 0> out = reduce_hermite<D, 0>(r, stride, w.data());
+  for (int m = 0; m < D; ++m) dt[m] = lane_sum<D>(out.d[m]);
+  return lane_sum<D>(out.v);
 }
 
 }  // namespace csef::runtime::detail
