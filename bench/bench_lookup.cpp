@@ -1,14 +1,17 @@
 // bench_lookup: nanoseconds per value + gradient query of csef::runtime grids, next to the
-// floor: the same access pattern (cell index, 2^D corner loads, a sum) without any
-// interpolation. Two query streams per dimension: a coherent path (small steps, as a 1 kHz
+// lean floor (lookup_passes.hpp: the cell index and the 2^D corner floats loaded and summed,
+// nothing else). Two query streams per dimension: a coherent path (small steps, as a 1 kHz
 // controller queries) and uniformly random points. Prints a table of medians.
+// bench_lookup_heavy is the same program with the query loops compiled in a separate
+// translation unit that holds other heavy code (lookup_heavy_tu.cpp).
 //
 //   bench_lookup [--reps N] [--queries N]
 //
+// Time is the thread's CPU time (CLOCK_THREAD_CPUTIME_ID), so that a pass preempted by
+// another process on a shared machine is not charged for the time it waited.
 // A benchmark, never a test: the numbers depend on the machine and its load.
 #include <algorithm>
 #include <array>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -18,13 +21,25 @@
 #include <string>
 #include <vector>
 
+#include <time.h>
+
 #include "csef/runtime/grid.hpp"
+#include "lookup_passes.hpp"
+
+namespace csef::bench {
+#if defined(CSEF_BENCH_HEAVY_TU)
+// Compiled in lookup_heavy_tu.cpp.
+CSEF_BENCH_LOOKUP_PASSES(extern, 2)
+CSEF_BENCH_LOOKUP_PASSES(extern, 3)
+CSEF_BENCH_LOOKUP_PASSES(extern, 4)
+double heavy_code(double seed);
+#endif
+}  // namespace csef::bench
 
 namespace {
 
 using csef::runtime::Axis;
 using csef::runtime::Grid;
-using csef::runtime::Sample;
 
 // Results are accumulated here so the compiler cannot drop the work.
 volatile double g_sink = 0.0;
@@ -90,68 +105,20 @@ std::vector<double> random_points(const Grid<D>& grid, std::size_t n) {
   return q;
 }
 
-// The floor: what any grid lookup must do at least. Cell index per axis (clamped,
-// truncated), then the 2^D corner values loaded and summed. No interpolation, no gradient,
-// no bounds or NaN handling, and inlined here rather than called through the library.
-template <int D>
-class Floor {
- public:
-  explicit Floor(const Grid<D>& grid) : values_(grid.values().data()) {
-    std::size_t stride = 1;
-    for (int k = D - 1; k >= 0; --k) {
-      const Axis& a = grid.axes()[k];
-      min_[k] = a.min;
-      inv_h_[k] = 1.0 / a.spacing();
-      x_max_[k] = a.count - 1;
-      last_[k] = a.count - 2;
-      stride_[k] = stride;
-      stride *= static_cast<std::size_t>(a.count);
-    }
-    for (int c = 0; c < (1 << D); ++c) {
-      corner_[c] = 0;
-      for (int k = 0; k < D; ++k) {
-        if (c & (1 << k)) corner_[c] += stride_[k];
-      }
-    }
-  }
-
-  double operator()(const double* q) const noexcept {
-    std::size_t node = 0;
-    for (int k = 0; k < D; ++k) {
-      const double x = std::min(std::max((q[k] - min_[k]) * inv_h_[k], 0.0), x_max_[k]);
-      node += static_cast<std::size_t>(std::min(static_cast<int>(x), last_[k])) * stride_[k];
-    }
-    const float* p = values_ + node;
-    double sum = 0.0;
-    for (int c = 0; c < (1 << D); ++c) sum += p[corner_[c]];
-    return sum;
-  }
-
- private:
-  const float* values_;
-  std::array<double, D> min_{}, inv_h_{}, x_max_{};
-  std::array<int, D> last_{};
-  std::array<std::size_t, D> stride_{};
-  std::array<std::size_t, (1 << D)> corner_{};
-};
-
-// Folds one result into a per-query sum (as the floor does), so the loop-carried chain is
-// one add per query for every variant.
-template <int D>
-double use(const Sample<D>& r) {
-  double l = r.value;
-  for (int k = 0; k < D; ++k) l += r.gradient[k];
-  return l;
+// ns per query of one pass of `pass` over n queries.
+double cpu_ns() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return 1e9 * static_cast<double>(ts.tv_sec) + static_cast<double>(ts.tv_nsec);
 }
 
-// ns per query of one pass of `pass` over n queries.
 template <class Pass>
 double time_pass(std::size_t n, Pass&& pass) {
-  const auto t0 = std::chrono::steady_clock::now();
+  const double t0 = cpu_ns();
   const double s = pass();
-  const auto t1 = std::chrono::steady_clock::now();
+  const double t1 = cpu_ns();
   g_sink = g_sink + s;
-  return std::chrono::duration<double, std::nano>(t1 - t0).count() / static_cast<double>(n);
+  return (t1 - t0) / static_cast<double>(n);
 }
 
 double median(std::vector<double> v) {
@@ -162,35 +129,16 @@ double median(std::vector<double> v) {
 template <int D>
 void run(const Options& opt, int count) {
   Grid<D> grid = make_grid<D>(count);
-  const Floor<D> floor(grid);
+  const csef::bench::LeanFloor<D> floor(grid);
   Grid<D> hermite = grid;
   if (!hermite.set_interpolation(csef::runtime::Interpolation::CubicHermite)) std::exit(1);
   const std::size_t n = opt.queries;
-  using Point = typename Grid<D>::Point;
   for (const char* path : {"coherent", "random"}) {
     const std::vector<double> q =
         std::strcmp(path, "coherent") == 0 ? coherent_path<D>(grid, n) : random_points<D>(grid, n);
-    auto floor_pass = [&] {
-      double s = 0.0;
-      for (std::size_t i = 0; i < n; ++i) s += floor(q.data() + i * D);
-      return s;
-    };
-    auto linear_pass = [&] {
-      double s = 0.0;
-      for (std::size_t i = 0; i < n; ++i) {
-        const Sample<D> r = grid.sample_multilinear(Eigen::Map<const Point>(q.data() + i * D));
-        s += use(r);
-      }
-      return s;
-    };
-    auto hermite_pass = [&] {
-      double s = 0.0;
-      for (std::size_t i = 0; i < n; ++i) {
-        const Sample<D> r = hermite.sample_hermite(Eigen::Map<const Point>(q.data() + i * D));
-        s += use(r);
-      }
-      return s;
-    };
+    auto floor_pass = [&] { return csef::bench::floor_pass<D>(floor, q.data(), n); };
+    auto linear_pass = [&] { return csef::bench::linear_pass<D>(grid, q.data(), n); };
+    auto hermite_pass = [&] { return csef::bench::hermite_pass<D>(hermite, q.data(), n); };
     // Warm-up (pages in the data, trains the predictors), then the three variants take
     // turns within every repetition, so a burst of load from elsewhere on the machine hits
     // them alike; the median discards the disturbed repetitions.
@@ -222,7 +170,13 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  std::printf("bench_lookup: median of %d passes of %zu queries; ns per value+gradient query\n\n",
+#if defined(CSEF_BENCH_HEAVY_TU)
+  g_sink = g_sink + csef::bench::heavy_code(0.5);
+  const char* name = "bench_lookup_heavy (query loops in a separate, heavy translation unit)";
+#else
+  const char* name = "bench_lookup";
+#endif
+  std::printf("%s: median of %d passes of %zu queries; CPU ns per value+gradient query\n\n", name,
               opt.reps, opt.queries);
   std::printf("| D | nodes | path | floor | multilinear | hermite | ml/floor | hermite/floor |\n");
   std::printf("|---|-------|------|------:|------------:|--------:|---------:|--------------:|\n");
