@@ -1,6 +1,8 @@
 // Cubic Hermite interpolation: exactness on its polynomial space, C1 continuity across cell
 // faces, analytic gradient against finite differences, and the fallback without gradients.
 #include <algorithm>
+#include <array>
+#include <cmath>
 
 #include <catch2/catch.hpp>
 
@@ -182,6 +184,110 @@ TEST_CASE("hermite converges faster than multilinear on a smooth field", "[runti
     err_l = std::max(err_l, (grid.sample_multilinear(q).gradient - exact).norm());
   }
   CHECK(err_h < 0.2 * err_l);
+}
+
+// The zero-twist element written out term by term (the formula in docs/runtime.md), in long
+// double, from the grid's file-layout arrays (values(), gradients()): an independent check of
+// the kernel and of the interleaved node records it reads. `abs_sum` is the sum of |term|,
+// the scale of the rounding error any evaluation order can make.
+struct HermiteLayoutReference {
+  long double value = 0.0L;
+  std::array<long double, 7> gradient{};
+  long double abs_sum = 0.0L;
+};
+
+long double hermite_layout_phi(int c, long double t) {
+  return c == 0 ? (1 + 2 * t) * (1 - t) * (1 - t) : t * t * (3 - 2 * t);
+}
+long double hermite_layout_dphi(int c, long double t) {
+  return c == 0 ? -6 * t * (1 - t) : 6 * t * (1 - t);
+}
+long double hermite_layout_psi(int c, long double t) {
+  return c == 0 ? t * (1 - t) * (1 - t) : t * t * (t - 1);
+}
+long double hermite_layout_dpsi(int c, long double t) {
+  return c == 0 ? (1 - t) * (1 - 3 * t) : t * (3 * t - 2);
+}
+
+template <int D>
+HermiteLayoutReference hermite_layout_reference(const Grid<D>& grid, const Vec<D>& q) {
+  std::array<int, D> cell;
+  std::array<long double, D> t, h;
+  std::size_t base = 0, stride = 1;
+  std::array<std::size_t, D> strides;
+  for (int k = D - 1; k >= 0; --k) {
+    strides[k] = stride;
+    stride *= static_cast<std::size_t>(grid.axes()[k].count);
+  }
+  for (int k = 0; k < D; ++k) {
+    const Axis& a = grid.axes()[k];
+    h[k] = static_cast<long double>(a.spacing());
+    // The cell and local coordinate as docs/runtime.md defines them, rounded in double as
+    // the runtime rounds them (a different rounding of t would move the value by ~1e-16 of
+    // its slope, which the bound below is not about).
+    const double x = std::min((q[k] - a.min) * (1.0 / a.spacing()), a.count - 1.0);
+    cell[k] = std::min(static_cast<int>(x), a.count - 2);
+    t[k] = static_cast<long double>(x - cell[k]);
+    base += static_cast<std::size_t>(cell[k]) * strides[k];
+  }
+  HermiteLayoutReference ref;
+  for (int c = 0; c < (1 << D); ++c) {
+    std::size_t node = base;
+    for (int k = 0; k < D; ++k) node += ((c >> k) & 1) * strides[k];
+    // slot -1: f; slot j: g_j (with the psi basis on axis j).
+    for (int slot = -1; slot < D; ++slot) {
+      const long double data =
+          slot < 0 ? grid.values()[node] : grid.gradients()[node * D + slot] * h[slot];
+      long double w = 1.0L;
+      std::array<long double, D> dw;
+      dw.fill(1.0L);
+      for (int k = 0; k < D; ++k) {
+        const int ck = (c >> k) & 1;
+        const long double b =
+            k == slot ? hermite_layout_psi(ck, t[k]) : hermite_layout_phi(ck, t[k]);
+        const long double db =
+            k == slot ? hermite_layout_dpsi(ck, t[k]) : hermite_layout_dphi(ck, t[k]);
+        for (int m = 0; m < D; ++m) dw[m] *= m == k ? db : b;
+        w *= b;
+      }
+      ref.value += w * data;
+      ref.abs_sum += std::fabs(w * data);
+      for (int m = 0; m < D; ++m) ref.gradient[m] += dw[m] * data / h[m];
+    }
+  }
+  return ref;
+}
+
+TEMPLATE_TEST_CASE("hermite on interleaved records matches the term-by-term element",
+                   "[runtime][hermite]", D1, D2, D3, D4, D5, D6, D7) {
+  constexpr int D = TestType::value;
+  std::mt19937_64 rng(18 + D);
+  const std::array<Axis, D> axes = random_axes<D>(rng);
+  const std::size_t n = node_count<D>(axes);
+  const Grid<D> grid =
+      make_grid<D>(axes, random_values(rng, n), random_values(rng, n * D, -3.0, 3.0));
+  for (int i = 0; i < 3000; ++i) {
+    // Random points, nodes and the upper faces (the last record of the array included).
+    Vec<D> q = random_point<D>(rng, axes);
+    if (i % 3 == 1) q = node_point<D>(axes, static_cast<std::size_t>(rng() % n));
+    if (i % 3 == 2) {
+      const int k = static_cast<int>(rng() % D);
+      q[k] = axes[k].max;
+    }
+    for (int k = 0; k < D; ++k) q[k] = std::min(q[k], axes[k].max);
+    if (i == 0) q = node_point<D>(axes, n - 1);
+    const Sample<D> s = grid.sample_hermite(q);
+    const HermiteLayoutReference ref = hermite_layout_reference<D>(grid, q);
+    REQUIRE(s.status == Status::Ok);
+    // Stated bound: 1e-13 of the sum of |terms| (about 450 ulp of double; the kernel's
+    // rounding error is a few ulp per term, and a wrong record slot is off by O(1)).
+    const double bound = 1e-13 * static_cast<double>(ref.abs_sum) + 1e-300;
+    REQUIRE(std::fabs(s.value - static_cast<double>(ref.value)) <= bound);
+    for (int k = 0; k < D; ++k) {
+      const double hk = axes[k].spacing();
+      REQUIRE(std::fabs(s.gradient[k] - static_cast<double>(ref.gradient[k])) <= bound / hk * 8);
+    }
+  }
 }
 
 }  // namespace
