@@ -23,6 +23,7 @@ csef_add_library(formats VERSIONED
     src/layer_reader.cpp
     src/schema_reader.cpp
     src/write_field.cpp
+    src/quantize.cpp
     src/file_sizes.cpp
     src/runtime_grid.cpp
   PUBLIC csef::runtime)

@@ -38,7 +38,7 @@ const char* const kKeys[] = {
     "assessor.shoulder_raised", "assessor.arm_supported", "assessor.wrist", "assessor.wrist_twist",
     "assessor.muscle_use", "assessor.force", "assessor.neck", "assessor.trunk", "assessor.legs",
     "grid.points",     "grid.store_gradient", "grid.spacing", "task.p0",
-    "output.file",     "output.octomap",
+    "output.file",     "output.octomap", "output.quantize_error",
 };
 
 class Reader {
@@ -365,6 +365,12 @@ Result<baker::BakeJob> load_bake_config(const std::string& path) {
       if (r.has(key)) return r.bad(key, "only used with field.kind = tsef");
   }
   if (r.has("output.file")) c.output = std::string(trim(r.raw("output.file")));
+  if (r.has("output.quantize_error")) {  // the lossy mode (docs/formats.md); 0 is lossless
+    Result<double> e = parse_real(r.raw("output.quantize_error"));
+    if (!e) return r.bad("output.quantize_error", e.error());
+    if (!(e.value() >= 0.0)) return r.bad("output.quantize_error", "must be >= 0 (field units)");
+    c.quantize_error = e.value();
+  }
 
   // The model's limits must be sane for the grid to span them.
   Result<fields::ModelInfo> m = baker::model_info(c);

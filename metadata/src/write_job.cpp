@@ -8,6 +8,12 @@
 namespace csef::metadata {
 namespace {
 
+formats::WriteOptions write_options(const baker::BakeJob& job) {
+  formats::WriteOptions o;
+  o.quantize_error = job.quantize_error;
+  return o;
+}
+
 Result<std::vector<WrittenField>> write_tsef(const baker::BakeJob& job, const std::string& output,
                                              const baker::BakeOptions& options) {
   baker::TsefBakeOptions t;
@@ -23,7 +29,7 @@ Result<std::vector<WrittenField>> write_tsef(const baker::BakeJob& job, const st
   for (const TsefProduct& p : products.value()) {
     Result<std::string> h5 = files.stage(p.path);
     if (!h5) return make_error(h5.error());
-    if (Result<void> w = formats::write_field(h5.value(), p.file); !w) return fail(w.error());
+    if (Result<void> w = formats::write_field(h5.value(), p.file, write_options(job)); !w) return fail(w.error());
     WrittenField f{p.path, p.side, p.file.kind, p.file.axes, {}, std::nullopt, p.stats};
     if (job.octomap) {
       const std::string ergo = with_suffix(p.path, ".ot"), color = with_suffix(p.path, ".color.ot");
@@ -64,7 +70,7 @@ Result<std::vector<WrittenField>> write_job(const baker::BakeJob& job, const std
   for (const BakeProduct& p : products.value()) {
     Result<std::string> staged = files.stage(p.path);
     if (!staged) return make_error(staged.error());
-    if (Result<void> w = formats::write_field(staged.value(), p.file); !w)
+    if (Result<void> w = formats::write_field(staged.value(), p.file, write_options(job)); !w)
       return make_error(files.in_target_terms(w.error()));
     written.push_back({p.path, p.side, p.file.kind, p.file.axes, {}, p.stats, std::nullopt});
   }

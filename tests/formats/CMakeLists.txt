@@ -8,6 +8,7 @@ csef_add_test(formats_tests
     test_interop.cpp
     test_sizes_and_grid.cpp
     test_integrity.cpp
+    test_quantize.cpp
     test_support.cpp
     hdf5_edit.cpp
   LIBS csef::formats)

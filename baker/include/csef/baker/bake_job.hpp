@@ -52,6 +52,8 @@ struct BakeJob {
   bool octomap = true;               ///< kind tsef, 3-D: also write the two OctoMap trees
   bool store_gradient = true;
   std::string output;  ///< output file path, "" if the job names none
+  /// Lossy files: stored values within this of the baked ones (field units; 0: lossless).
+  double quantize_error = 0.0;
 };
 
 /// The model of a job's subject for one arm, with the subject's joint limits.

@@ -15,6 +15,12 @@ namespace csef::formats {
 
 struct WriteOptions {
   int deflate_level = 6;  ///< 0..9 (0: no deflate); shuffle is always applied before deflate
+  /// Lossy mode, off at 0 (the default: floats stored exactly). > 0: every value is stored
+  /// within quantize_error (field units) of the given one and gradient component k within
+  /// quantize_error / h_k (h_k: axis k's spacing), by rounding to a power-of-two step, which
+  /// deflate then compresses far better; extra layers stay exact. The bound is recorded in
+  /// the root attribute "quantize_error" (float64). Reading is unchanged (docs/formats.md).
+  double quantize_error = 0.0;
 };
 
 /// Writes `field` to `path` atomically: a temporary file ".<name>.tmp.<pid>.<n>" in the same
@@ -22,8 +28,8 @@ struct WriteOptions {
 /// failure the temporary is removed and `path` is untouched (an existing file stays
 /// loadable). Adds the schema attributes (csef_schema, csef_schema_version, kind,
 /// Conventions, csef_axes, csef_layers) and a checksum per layer.
-/// Fails, before touching the disk, when validate_field(field) fails or deflate_level is
-/// outside 0..9; then when the directory of `path` does not exist or `path` is a directory;
+/// Fails, before touching the disk, when validate_field(field) fails, deflate_level is
+/// outside 0..9 or quantize_error is negative or not finite; then when the directory of `path` does not exist or `path` is a directory;
 /// then on any HDF5 or I/O error (disk full, permissions), with HDF5's reason appended.
 /// A symlink at `path` is replaced, not followed. Not real-time safe (allocates, does I/O).
 Result<void> write_field(const std::string& path, const FieldFile& field,
