@@ -128,7 +128,7 @@ class Grid {
   std::array<Axis, D> axes_{};
   Box box_;
   std::array<std::size_t, D> strides_{};
-  std::array<std::size_t, D> record_strides_{};  // (D + 1) * strides_: floats in records_
+  std::array<std::size_t, D> record_strides_{};  // strides_ in floats of records_
   std::array<double, D> inv_spacing_{};
   std::array<double, D> spacing_{};
   std::array<double, D> x_max_{};   // count - 1: the largest cell coordinate
@@ -137,7 +137,7 @@ class Grid {
   std::vector<float> gradients_;
   // The Hermite kernel's layout, converted from values_ and gradients_ at create(): one
   // record (f, g_0, ..., g_{D-1}) per node, so a query reads 2^D contiguous records instead
-  // of two arrays; plus one float of padding for the kernel's pair loads (D even). Empty
+  // of two arrays; padded with a zero to an even float count (D even). Empty
   // without gradients. values_ and gradients_ stay as given (the file layout, which the
   // accessors return and the multilinear kernel reads).
   std::vector<float> records_;

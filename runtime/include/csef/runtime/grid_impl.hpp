@@ -56,12 +56,13 @@ Result<Grid<D>> Grid<D>::create(const std::array<Axis, D>& axes, std::vector<flo
     grid.last_cell_[k] = axes[k].count - 2;
   }
   grid.max_value_ = static_cast<double>(*std::max_element(values.begin(), values.end()));
-  for (int k = 0; k < D; ++k) grid.record_strides_[k] = grid.strides_[k] * (D + 1);
+  constexpr int kRecord = detail::kHermiteRecord<D>;
+  for (int k = 0; k < D; ++k) grid.record_strides_[k] = grid.strides_[k] * kRecord;
   if (!gradients.empty()) {
     const std::size_t n = values.size();
-    grid.records_.assign(n * (D + 1) + 1, 0.0f);  // + 1: the padding lane of the last record
+    grid.records_.assign(n * kRecord, 0.0f);  // the padding lane (D even) stays zero
     for (std::size_t i = 0; i < n; ++i) {
-      float* r = grid.records_.data() + i * (D + 1);
+      float* r = grid.records_.data() + i * kRecord;
       r[0] = values[i];
       for (int k = 0; k < D; ++k) r[k + 1] = gradients[i * D + k];
     }
@@ -109,8 +110,8 @@ template <bool kHermite>
   s.status = Status::Ok;
   if constexpr (kHermite) {
     std::array<double, D> dt;
-    s.value = detail::hermite_cell<D>(records_.data() + node * (D + 1), record_strides_.data(),
-                                      t.data(), spacing_.data(), dt.data());
+    s.value = detail::hermite_cell<D>(records_.data() + node * detail::kHermiteRecord<D>,
+                                      record_strides_.data(), t.data(), spacing_.data(), dt.data());
     for (int k = 0; k < D; ++k) s.gradient[k] = dt[k] * inv_spacing_[k];
   } else {
     std::array<double, D> dt;

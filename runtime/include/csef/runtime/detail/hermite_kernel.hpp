@@ -25,7 +25,8 @@
 // on all of them at once, two doubles per SSE2 register (lane pairs (0,1), (2,3), ...), the
 // same straight-line forward-mode reduction as the linear kernel: a partial over axes K..D-1
 // carries the lane vector and its derivatives d/dt_m, m >= K. Value and gradient are the lane
-// sums at the end (a padding lane, present when D + 1 is odd, is left out of them).
+// sums at the end. For D even a record is padded with a zero lane to D + 2 floats, which lets
+// the partials carry one lane pair less once the last axis is reduced (kPartialPairs).
 //
 // Since phi_0 = 1 - phi_1, a phi lane reduces as A + phi_1 (B - A) with t-derivative
 // phi_1' (B - A): the difference is shared, as in the lerp. The psi lane is rewritten the
@@ -41,12 +42,20 @@
 
 namespace csef::runtime::detail {
 
-/// Floats per node record: f and the D gradient components.
-template <int D>
-inline constexpr int kHermiteLanes = D + 1;
-/// Lane pairs per record (the last one half padding when D + 1 is odd).
+/// Lane pairs per node record: f and the D gradient components, with a zero in the last
+/// lane when D + 1 is odd (D even).
 template <int D>
 inline constexpr int kHermitePairs = (D + 2) / 2;
+/// Floats per node record (D + 1, rounded up to even).
+template <int D>
+inline constexpr int kHermiteRecord = 2 * kHermitePairs<D>;
+/// Lane pairs of a partial over axes K..D-1. For D even, once the last axis is reduced the
+/// last pair is (g_{D-1} slot, padding): the slot now takes phi weights along every remaining
+/// axis, like f, and the padding lane is exactly zero (zero data, linear reduction), so the
+/// pair is added onto pair (f, g_0) and one pair less is carried through the outer axes.
+template <int D, int K>
+inline constexpr int kPartialPairs = (D % 2 == 0 && K < D) ? kHermitePairs<D> - 1
+                                                           : kHermitePairs<D>;
 
 /// Weights of one axis at local coordinate t (spacing h). For the phi lanes: phi_1 and
 /// dphi_1/dt. For the lane pair that holds g_k (pair (k + 1) / 2): per-lane alpha, beta and
@@ -84,58 +93,64 @@ template <int k>
 /// (index m - K).
 template <int D, int K>
 struct HermitePartial {
-  std::array<Pair, kHermitePairs<D>> v;
-  std::array<std::array<Pair, kHermitePairs<D>>, D - K> d;
+  std::array<Pair, kPartialPairs<D, K>> v;
+  std::array<std::array<Pair, kPartialPairs<D, K>>, D - K> d;
 };
 
 /// Reduces the sub-cube of records starting at `r` over axes K..D-1. `stride[k]` is the
-/// record stride of axis k in floats ((D + 1) times the node stride).
+/// record stride of axis k in floats (kHermiteRecord<D> times the node stride).
 template <int D, int K>
 [[gnu::always_inline]] inline HermitePartial<D, K> reduce_hermite(const float* r,
                                                                   const std::size_t* stride,
                                                                   const HermiteAxis* w) noexcept {
-  constexpr int P = kHermitePairs<D>;
   if constexpr (K == D) {
     HermitePartial<D, K> out;
-    for (int p = 0; p < P; ++p) out.v[p] = load_pair(r + 2 * p);
+    for (int p = 0; p < kHermitePairs<D>; ++p) out.v[p] = load_pair(r + 2 * p);
     return out;
   } else {
+    constexpr int P = kPartialPairs<D, K + 1>;  // pairs of the inputs
     const HermitePartial<D, K + 1> a = reduce_hermite<D, K + 1>(r, stride, w);
     const HermitePartial<D, K + 1> b = reduce_hermite<D, K + 1>(r + stride[K], stride, w);
     const HermiteAxis& x = w[K];
     constexpr int kPsi = (K + 1) / 2;  // the pair holding g_K
-    HermitePartial<D, K> out;
+    std::array<Pair, P> v;
+    std::array<std::array<Pair, P>, D - K> d;
     for (int p = 0; p < P; ++p) {
       const Pair diff = b.v[p] - a.v[p];
       if (p == kPsi) {
-        out.v[p] = x.alpha * a.v[p] + x.beta * diff;
-        out.d[0][p] = x.gamma * a.v[p] + x.delta * diff;
+        v[p] = x.alpha * a.v[p] + x.beta * diff;
+        d[0][p] = x.gamma * a.v[p] + x.delta * diff;
       } else {
-        out.v[p] = a.v[p] + x.phi1 * diff;
-        out.d[0][p] = x.dphi1 * diff;
+        v[p] = a.v[p] + x.phi1 * diff;
+        d[0][p] = x.dphi1 * diff;
       }
     }
     for (int m = 0; m < D - K - 1; ++m) {
       for (int p = 0; p < P; ++p) {
         const Pair diff = b.d[m][p] - a.d[m][p];
-        out.d[m + 1][p] =
-            p == kPsi ? x.alpha * a.d[m][p] + x.beta * diff : a.d[m][p] + x.phi1 * diff;
+        d[m + 1][p] = p == kPsi ? x.alpha * a.d[m][p] + x.beta * diff : a.d[m][p] + x.phi1 * diff;
       }
+    }
+    HermitePartial<D, K> out;
+    constexpr int Q = kPartialPairs<D, K>;  // P, or P - 1 when the last pair folds
+    for (int p = 0; p < Q; ++p) {
+      out.v[p] = v[p];
+      for (int m = 0; m < D - K; ++m) out.d[m][p] = d[m][p];
+    }
+    if constexpr (Q < P) {
+      out.v[0] += v[P - 1];
+      for (int m = 0; m < D - K; ++m) out.d[m][0] += d[m][P - 1];
     }
     return out;
   }
 }
 
-/// Sum of the D + 1 record lanes of a lane-pair vector (the padding lane left out).
-template <int D>
-[[gnu::always_inline]] inline double lane_sum(
-    const std::array<Pair, kHermitePairs<D>>& v) noexcept {
-  double s = v[0][0] + v[0][1];
-  for (int p = 1; p < kHermitePairs<D>; ++p) {
-    s += v[p][0];
-    if (2 * p + 1 < kHermiteLanes<D>) s += v[p][1];
-  }
-  return s;
+/// Sum of the lanes of a lane-pair vector (a padding lane holds an exact zero).
+template <std::size_t P>
+[[gnu::always_inline]] inline double lane_sum(const std::array<Pair, P>& v) noexcept {
+  Pair s = v[0];
+  for (std::size_t p = 1; p < P; ++p) s += v[p];
+  return s[0] + s[1];
 }
 
 template <int D, int... k>
@@ -154,8 +169,8 @@ template <int D>
   std::array<HermiteAxis, D> w;
   fill_hermite_axes<D>(w.data(), t, h, std::make_integer_sequence<int, D>{});
   const HermitePartial<D, 0> out = reduce_hermite<D, 0>(r, stride, w.data());
-  for (int m = 0; m < D; ++m) dt[m] = lane_sum<D>(out.d[m]);
-  return lane_sum<D>(out.v);
+  for (int m = 0; m < D; ++m) dt[m] = lane_sum(out.d[m]);
+  return lane_sum(out.v);
 }
 
 }  // namespace csef::runtime::detail
