@@ -12,6 +12,7 @@
 #include "csef/planner/closest_ik.hpp"
 #include "csef/planner/ptp_planner.hpp"
 #include "csef/robot/object_frame.hpp"
+#include "plan_sampler.hpp"
 
 namespace csef::sim {
 namespace {
@@ -27,16 +28,6 @@ Eigen::Vector3d shoulder_of(const fields::TsefSolver& ik) {
 
 // The planned posture at plan time t (s), linear between time stamps, held outside; `k` is
 // the caller's cursor (t never decreases).
-Vector4 plan_at(const std::vector<Vector4>& q, const std::vector<double>& time, double t,
-                std::size_t& k) {
-  if (t <= time.front()) return q.front();
-  if (t >= time.back()) return q.back();
-  while (k + 1 < time.size() && time[k + 1] < t) ++k;
-  const double span = time[k + 1] - time[k];
-  const double s = span > 0.0 ? (t - time[k]) / span : 1.0;
-  return (1.0 - s) * q[k] + s * q[k + 1];
-}
-
 std::string check_solvers(const fields::TsefSolver& l, const fields::TsefSolver& r) {
   const fields::UpperLimb4* al = upper_limb(l);
   const fields::UpperLimb4* ar = upper_limb(r);
@@ -214,7 +205,7 @@ Result<CocarryingResult> run_cocarrying_trial(const runtime::Grid<4>& left_field
     Eigen::Vector3d hand_ref[2];
     for (int i = 0; i < 2; ++i) {
       const TrialResult& tr = r.arm[static_cast<std::size_t>(i)];
-      q_plan[i] = plan_at(tr.plan, tr.plan_time, t_plan, cursor[i]);
+      q_plan[i] = detail::plan_at(tr.plan, tr.plan_time, t_plan, cursor[i]);
       hand_ref[i] = world_from_shoulder[i] * arms[i]->fk(q_plan[i]);
     }
     const robot::ObjectFrameReference::Pair pair = object->reference(hand_ref[0], hand_ref[1]);

@@ -10,6 +10,7 @@
 #include "csef/fields/rula_surrogate.hpp"
 #include "csef/robot/ergonomic_controller.hpp"
 #include "csef/robot/hand_to_robot.hpp"
+#include "plan_sampler.hpp"
 
 namespace csef::sim {
 
@@ -24,22 +25,6 @@ const char* to_string(Method m) noexcept {
   }
   return "unknown";
 }
-
-namespace {
-
-// The planned posture at plan time t (s): linear between the plan's time stamps, held
-// before the first and after the last. `k` is the caller's cursor (t never decreases).
-Vector4 plan_at(const std::vector<Vector4>& q, const std::vector<double>& time, double t,
-                std::size_t& k) {
-  if (t <= time.front()) return q.front();
-  if (t >= time.back()) return q.back();
-  while (k + 1 < time.size() && time[k + 1] < t) ++k;
-  const double span = time[k + 1] - time[k];
-  const double s = span > 0.0 ? (t - time[k]) / span : 1.0;
-  return (1.0 - s) * q[k] + s * q[k + 1];
-}
-
-}  // namespace
 
 Result<Vector4> ergonomic_posture(const runtime::Grid<4>& field, const fields::UpperLimb4& arm,
                                   const Eigen::Vector3d& hand) {
@@ -177,7 +162,7 @@ Result<TrialResult> run_trial(const runtime::Grid<4>& field, const TrialSpec& sp
         s.plan_status = "reached";
       }
     } else {
-      q_plan = plan_at(r.plan, r.plan_time, t_plan, cursor);
+      q_plan = detail::plan_at(r.plan, r.plan_time, t_plan, cursor);
       ref = mapping.reference(arm.fk(q_plan));
       ctrl->set_target(ref);
       out = ctrl->update(state);
