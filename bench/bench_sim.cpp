@@ -3,6 +3,7 @@
 // controller in the loop, and a whole logged trial (planning, RULA scoring and logging
 // included). The target is >= 20x faster than real time. Prints, never fails.
 // Usage: bench_sim [seconds_simulated]
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -11,6 +12,8 @@
 
 #include "csef/baker/bake_csef.hpp"
 #include "csef/fields/models/upper_limb4/presets.hpp"
+#include "csef/fields/rula_score.hpp"
+#include "csef/fields/rula_surrogate.hpp"
 #include "csef/robot/cartesian_impedance.hpp"
 #include "csef/sim/trial.hpp"
 
@@ -47,6 +50,21 @@ Factor factor(int ticks, F&& body) {
   const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
   return {ticks * 1e-3 / wall, ticks * 1e-3 / cpu};
 }
+
+// CPU microseconds per call of `body` (median of 5 batches of n calls).
+template <class F>
+double micros(int n, F&& body) {
+  double best[5];
+  for (double& b : best) {
+    const std::clock_t c0 = std::clock();
+    for (int k = 0; k < n; ++k) body();
+    b = 1e6 * static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC / n;
+  }
+  std::sort(best, best + 5);
+  return best[2];
+}
+
+volatile double g_sink = 0.0;  // keeps the timed calls from being optimised away
 
 }  // namespace
 
@@ -118,5 +136,62 @@ int main(int argc, char** argv) {
   row("whole trial, CSEF plan (logged)", f_trial[0]);
   row("whole trial, PTP plan (logged)", f_trial[1]);
   std::printf("  target: >= 20x\n");
+
+  // Where a tick's time goes: CPU microseconds per call, at a moving state.
+  const sim::PandaModel& pm = loop.robot();
+  const sim::HumanArm& hm = *loop.human();
+  const sim::Vector7 q = loop.state().q, dq = sim::Vector7::Constant(0.3);
+  const sim::Vector4 qh = loop.state().q_human, dqh = sim::Vector4::Constant(0.3);
+  const int n = 2000;
+  std::printf("\ncost per call (us, CPU, median of 5 x %d calls)\n", n);
+  auto cost = [](const char* name, double us) { std::printf("  %-34s %9.2f\n", name, us); };
+  cost("Panda M(q) (KDL)", micros(n, [&] { g_sink = g_sink + pm.mass(q)(0, 0); }));
+  cost("Panda C(q, dq) dq (KDL)", micros(n, [&] { g_sink = g_sink + pm.coriolis(q, dq)(0); }));
+  cost("Panda g(q) (KDL)", micros(n, [&] { g_sink = g_sink + pm.gravity(q)(0); }));
+  cost("Panda O_T_EE (KDL)", micros(n, [&] { g_sink = g_sink + pm.ee_pose(q)(0, 3); }));
+  cost("Panda zero Jacobian (KDL)",
+       micros(n, [&] { g_sink = g_sink + pm.zero_jacobian(q)(0, 0); }));
+  cost("human M(q) (KDL)", micros(n, [&] { g_sink = g_sink + hm.mass(qh)(0, 0); }));
+  cost("human C dq (KDL)", micros(n, [&] { g_sink = g_sink + hm.coriolis(qh, dqh)(0); }));
+  cost("human g (KDL)", micros(n, [&] { g_sink = g_sink + hm.gravity(qh)(0); }));
+  cost("human hand + J, two solvers (KDL)",
+       micros(n, [&] { g_sink = g_sink + hm.hand_position(qh)(0) + hm.hand_jacobian(qh)(0, 0); }));
+  cost("human hand + J, one pass", micros(n, [&] {
+         Eigen::Vector3d p;
+         Eigen::Matrix<double, 3, 4> j;
+         hm.hand_kinematics(qh, p, j);
+         g_sink = g_sink + p(0) + j(0, 0);
+       }));
+  // A state's terms as the plant first computed them (every quantity from its own KDL solver,
+  // g(q) included) against the shared passes it uses now.
+  const double before = micros(n, [&] {
+    g_sink = g_sink + pm.ee_pose(q)(0, 3) + pm.zero_jacobian(q)(0, 0) + pm.mass(q)(0, 0) +
+             pm.coriolis(q, dq)(0) + pm.gravity(q)(0) + hm.hand_position(qh)(0) +
+             hm.hand_jacobian(qh)(0, 0) + hm.mass(qh)(0, 0) + hm.coriolis(qh, dqh)(0) +
+             hm.gravity(qh)(0);
+  });
+  const double now = micros(n, [&] {
+    Eigen::Isometry3d ee;
+    sim::Jacobian6x7 j;
+    pm.ee_kinematics(q, ee, j);
+    Eigen::Vector3d p;
+    Eigen::Matrix<double, 3, 4> jh;
+    hm.hand_kinematics(qh, p, jh);
+    g_sink = g_sink + ee(0, 3) + j(0, 0) + pm.mass(q)(0, 0) + pm.coriolis(q, dq)(0) + p(0) +
+             jh(0, 0) + hm.mass(qh)(0, 0) + hm.coriolis(qh, dqh)(0) + hm.gravity(qh)(0);
+  });
+  cost("a state's terms, separate solvers", before);
+  cost("a state's terms, shared passes", now);
+  std::printf("  %-34s %9.2fx\n", "  speed-up", before / now);
+  cost("plant tick (robot + human)",
+       micros(n, [&] { g_sink = g_sink + coupled.tick(sim::Vector7::Zero()).effort; }));
+  const robot::PandaState ps = loop.panda_state();
+  cost("impedance controller update",
+       micros(n, [&] { g_sink = g_sink + ctrl->update(ps).tau(0); }));
+  cost("RULA surrogate + grand score", micros(n, [&] {
+         g_sink =
+             g_sink + fields::rula_surrogate(arm, qh)->value + fields::rula_score(arm, qh)->score_c;
+       }));
+  cost("f_e lookup (17^4 grid)", micros(n, [&] { g_sink = g_sink + grid->sample(qh).value; }));
   return 0;
 }

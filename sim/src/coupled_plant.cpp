@@ -40,14 +40,13 @@ Result<CoupledPlant> CoupledPlant::create(PandaModel robot, std::optional<HumanA
 void CoupledPlant::update_terms() noexcept {
   Terms& t = terms_;
   const PlantState& s = state_;
-  t.ee = robot_.ee_pose(s.q);
-  t.j = robot_.zero_jacobian(s.q);
+  // g(q) is not needed: the Panda adds it to the commanded torque and the dynamics subtract
+  // it again, so it cancels exactly (tick()).
+  robot_.ee_kinematics(s.q, t.ee, t.j);
   t.m = robot_.mass(s.q);
   t.c = robot_.coriolis(s.q, s.dq);
-  t.g = robot_.gravity(s.q);
   if (!human_) return;
-  t.hand = human_->hand_position(s.q_human);
-  t.jh = human_->hand_jacobian(s.q_human);
+  human_->hand_kinematics(s.q_human, t.hand, t.jh);
   t.mh = human_->mass(s.q_human);
   t.ch = human_->coriolis(s.q_human, s.dq_human);
   t.gh = human_->gravity(s.q_human);
@@ -91,10 +90,12 @@ TickReport CoupledPlant::tick(const Vector7& tau_cmd) noexcept {
     Eigen::Matrix<double, 6, 1> wrench;
     wrench.head<3>() = t.force;
     wrench.tail<3>() = (t.ee.linear() * handle_).cross(t.force);
-    Vector7 tau = tau_cmd + t.g;
+    // M ddq + C dq + g = (tau_cmd + g) - tau_f + J^T w: the Panda's own gravity compensation
+    // and the gravity load cancel.
+    Vector7 tau = tau_cmd;
     if (options_.friction) tau -= panda_friction(state_.dq);
     rep.tau_applied = tau;
-    const Vector7 ddq = t.m.llt().solve(tau + t.j.transpose() * wrench - t.c - t.g);
+    const Vector7 ddq = t.m.llt().solve(tau + t.j.transpose() * wrench - t.c);
     if (human_) {
       const HumanArmOptions& ho = human_->options();
       const Vector4 tau_h =

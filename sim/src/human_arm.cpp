@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 #include <Eigen/Cholesky>
 #include <kdl/chain.hpp>
@@ -53,6 +54,7 @@ struct HumanArm::Impl {
   KDL::JntArray q{4}, dq{4}, out{4};
   KDL::JntSpaceInertiaMatrix m{4};
   KDL::Jacobian j{4};
+  std::vector<KDL::Frame> frames;  // every segment's tip frame, for hand_kinematics()
 
   void set(const Vector4& v, KDL::JntArray& a) const noexcept {
     for (unsigned i = 0; i < 4; ++i) a(i) = v(static_cast<int>(i));
@@ -116,6 +118,7 @@ Result<HumanArm> HumanArm::create(const fields::UpperLimb4& arm, const HumanArmO
   impl->dyn = std::make_unique<KDL::ChainDynParam>(impl->chain, Vector(g.x(), g.y(), g.z()));
   impl->fk = std::make_unique<KDL::ChainFkSolverPos_recursive>(impl->chain);
   impl->jac = std::make_unique<KDL::ChainJntToJacSolver>(impl->chain);
+  impl->frames.resize(impl->chain.getNrOfSegments());
   return HumanArm(std::move(impl));
 }
 
@@ -161,6 +164,26 @@ Eigen::Matrix<double, 3, 4> HumanArm::hand_jacobian(const Vector4& q) const noex
   impl_->set(q, impl_->q);
   impl_->jac->JntToJac(impl_->q, impl_->j);
   return impl_->options.world_from_shoulder.linear() * impl_->j.data.topRows<3>();
+}
+
+void HumanArm::hand_kinematics(const Vector4& q, Eigen::Vector3d& hand,
+                               Eigen::Matrix<double, 3, 4>& j) const noexcept {
+  Impl& m = *impl_;
+  m.set(q, m.q);
+  m.fk->JntToCart(m.q, m.frames);
+  const KDL::Vector p = m.frames.back().p;
+  // Every segment has one joint, at its root (the previous tip): its unit twist (axis with
+  // the joint's sign, through the root's origin) rotated to the shoulder frame and moved to
+  // the hand point.
+  for (unsigned i = 0; i < 4; ++i) {
+    const KDL::Frame root = i == 0 ? KDL::Frame::Identity() : m.frames[i - 1];
+    const KDL::Twist t = m.chain.getSegment(i).getJoint().twist(1.0);
+    const KDL::Vector w = root.M * t.rot;
+    const KDL::Vector v = root.M * t.vel + w * (p - root.p);
+    j.col(static_cast<int>(i)) = detail::to_eigen(v);
+  }
+  j = m.options.world_from_shoulder.linear() * j;
+  hand = m.world(detail::to_eigen(p));
 }
 
 std::array<Eigen::Vector3d, 3> HumanArm::centres_of_mass(const Vector4& q) const noexcept {

@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 #include <Eigen/Cholesky>
 #include <kdl/chain.hpp>
@@ -129,6 +130,7 @@ struct PandaModel::Impl {
   KDL::JntArray q{7}, dq{7}, out{7};
   KDL::JntSpaceInertiaMatrix m{7};
   KDL::Jacobian j{7};
+  std::vector<KDL::Frame> frames;  // every segment's tip frame, for ee_kinematics()
 
   void set(const Vector7& v, KDL::JntArray& a) const noexcept {
     for (int i = 0; i < 7; ++i) a(static_cast<unsigned>(i)) = v(i);
@@ -165,6 +167,7 @@ Result<PandaModel> PandaModel::create(const PandaModelOptions& options) {
   impl->dyn = std::make_unique<KDL::ChainDynParam>(impl->chain, g);
   impl->fk = std::make_unique<KDL::ChainFkSolverPos_recursive>(impl->chain);
   impl->jac = std::make_unique<KDL::ChainJntToJacSolver>(impl->chain);
+  impl->frames.resize(impl->chain.getNrOfSegments());
   return PandaModel(std::move(impl));
 }
 
@@ -220,6 +223,23 @@ Jacobian6x7 PandaModel::zero_jacobian(const Vector7& q) const noexcept {
   impl_->set(q, impl_->q);
   impl_->jac->JntToJac(impl_->q, impl_->j);
   return impl_->j.data;
+}
+
+void PandaModel::ee_kinematics(const Vector7& q, Eigen::Isometry3d& ee,
+                               Jacobian6x7& j) const noexcept {
+  Impl& m = *impl_;
+  m.set(q, m.q);
+  m.fk->JntToCart(m.q, m.frames);
+  ee = to_eigen(m.frames.back());
+  const KDL::Vector p_ee = m.frames.back().p;
+  // Joint i turns segment i (1..7) about z of its root frame, the tip frame of segment i-1.
+  for (std::size_t i = 1; i <= 7; ++i) {
+    const KDL::Frame& root = m.frames[i - 1];
+    const KDL::Vector z = root.M.UnitZ();
+    const KDL::Vector v = z * (p_ee - root.p);
+    const int c = static_cast<int>(i - 1);
+    j.col(c) << v.x(), v.y(), v.z(), z.x(), z.y(), z.z();
+  }
 }
 
 double PandaModel::kinetic_energy(const Vector7& q, const Vector7& dq) const noexcept {

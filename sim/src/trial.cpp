@@ -145,6 +145,10 @@ Result<TrialResult> run_trial(const runtime::Grid<4>& field, const TrialSpec& sp
   const double t_end = spec.start_delay + s.plan_duration + spec.hold_time;  // online: the timeout
   const auto ticks = static_cast<std::size_t>(std::ceil(t_end / dt));
   TrialLog& log = r.log;
+  for (auto* v : {&log.time, &log.rula, &log.surrogate, &log.f_e}) v->reserve(ticks);
+  for (auto* v : {&log.q, &log.dq, &log.tau}) v->reserve(ticks);
+  for (auto* v : {&log.reference, &log.ee, &log.hand, &log.force}) v->reserve(ticks);
+  for (auto* v : {&log.q_human, &log.q_planned}) v->reserve(ticks);
   std::size_t cursor = 0;
   Vector7 tau_prev = Vector7::Zero();
   double score_time = 0.0;
@@ -192,7 +196,7 @@ Result<TrialResult> run_trial(const runtime::Grid<4>& field, const TrialSpec& sp
     log.tau.push_back(out.tau);
     log.reference.push_back(ref.position);
     log.ee.push_back(state.O_T_EE.translation());
-    log.hand.push_back(plant->human()->hand_position(qh));  // (cheap next to the plant)
+    log.hand.push_back(plant->hand_position());
     log.q_human.push_back(qh);
     log.q_planned.push_back(q_plan);
     log.surrogate.push_back(sur ? sur->value : NAN);

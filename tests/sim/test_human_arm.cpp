@@ -76,6 +76,21 @@ TEST_CASE("Human arm hand Jacobian equals finite differences", "[sim][human]") {
   }
 }
 
+TEST_CASE("Human arm hand_kinematics equals KDL's FK and Jacobian solvers", "[sim][human]") {
+  for (auto side : {csef::fields::Side::Right, csef::fields::Side::Left}) {
+    const HumanArm h = make(side);
+    std::mt19937 rng(3);
+    for (int n = 0; n < 100; ++n) {
+      const Vector4 q = random_q(rng, h.kinematics());
+      Eigen::Vector3d p;
+      Eigen::Matrix<double, 3, 4> j;
+      h.hand_kinematics(q, p, j);
+      CHECK((p - h.hand_position(q)).norm() < 1e-14);
+      CHECK((j - h.hand_jacobian(q)).cwiseAbs().maxCoeff() < 1e-14);
+    }
+  }
+}
+
 TEST_CASE("Human arm gravity is the gradient of the segments' potential energy", "[sim][human]") {
   for (auto side : {csef::fields::Side::Right, csef::fields::Side::Left}) {
     const HumanArm h = make(side);

@@ -106,6 +106,19 @@ TEST_CASE("Panda zero Jacobian equals finite differences of FK", "[sim][panda]")
   }
 }
 
+TEST_CASE("Panda ee_kinematics equals KDL's FK and Jacobian solvers", "[sim][panda]") {
+  const PandaModel m = make_model();
+  std::mt19937 rng(12);
+  for (int n = 0; n < 100; ++n) {
+    const Vector7 q = random_q(rng);
+    Eigen::Isometry3d ee;
+    csef::sim::Jacobian6x7 j;
+    m.ee_kinematics(q, ee, j);
+    CHECK((ee.matrix() - m.ee_pose(q).matrix()).cwiseAbs().maxCoeff() < 1e-14);
+    CHECK((j - m.zero_jacobian(q)).cwiseAbs().maxCoeff() < 1e-13);
+  }
+}
+
 TEST_CASE("Panda mass matrix is symmetric positive definite", "[sim][panda]") {
   const PandaModel m = make_model();
   std::mt19937 rng(3);

@@ -45,10 +45,12 @@ struct PlantState {
 /// What one control tick did (values of its last substep unless said otherwise).
 struct TickReport {
   Eigen::Vector3d force = Eigen::Vector3d::Zero();  ///< grasp force on the robot handle (N)
-  Vector7 tau_applied = Vector7::Zero();            ///< tau_cmd + g - friction (Nm), before J^T F
-  Vector4 tau_human = Vector4::Zero();              ///< human muscle torques (Nm)
-  double effort = 0.0;  ///< integral over the tick of |tau_human|^2 (N^2 m^2 s)
-  bool finite = true;   ///< false: the state became non-finite (the run must stop)
+  /// tau_cmd - friction (Nm), before J^T F: the net torque beside the gravity load, which the
+  /// Panda's own compensation (+ g) cancels.
+  Vector7 tau_applied = Vector7::Zero();
+  Vector4 tau_human = Vector4::Zero();  ///< human muscle torques (Nm)
+  double effort = 0.0;                  ///< integral over the tick of |tau_human|^2 (N^2 m^2 s)
+  bool finite = true;                   ///< false: the state became non-finite (the run must stop)
 };
 
 class CoupledPlant {
@@ -72,6 +74,8 @@ class CoupledPlant {
   /// Handle point (m) in the end-effector frame, and in the world.
   const Eigen::Vector3d& handle_in_ee() const noexcept { return handle_; }
   Eigen::Vector3d handle_position() const noexcept;
+  /// The human hand (grasp point) in the world now (m); zero without a human.
+  const Eigen::Vector3d& hand_position() const noexcept { return terms_.hand; }
   /// Grasp force on the robot handle now (N); zero without a human.
   Eigen::Vector3d grasp_force() const noexcept;
   /// Energy stored in the grasp spring (J).
@@ -83,7 +87,7 @@ class CoupledPlant {
     Eigen::Isometry3d ee = Eigen::Isometry3d::Identity();
     Jacobian6x7 j = Jacobian6x7::Zero();
     Matrix7 m = Matrix7::Identity();
-    Vector7 c = Vector7::Zero(), g = Vector7::Zero();
+    Vector7 c = Vector7::Zero();
     Eigen::Vector3d hand = Eigen::Vector3d::Zero(), force = Eigen::Vector3d::Zero();
     Eigen::Matrix<double, 3, 4> jh = Eigen::Matrix<double, 3, 4>::Zero();
     Matrix4 mh = Matrix4::Identity();

@@ -58,6 +58,9 @@ class HumanArm {
   /// Hand (grasp point) position in the world (m) and its translational Jacobian (m/rad).
   Eigen::Vector3d hand_position(const Vector4& q) const noexcept;
   Eigen::Matrix<double, 3, 4> hand_jacobian(const Vector4& q) const noexcept;
+  /// Both of the above from one KDL forward pass over the segment frames (the plant's tick).
+  void hand_kinematics(const Vector4& q, Eigen::Vector3d& hand,
+                       Eigen::Matrix<double, 3, 4>& j) const noexcept;
   /// Kinetic energy (J, with the armature) and gravitational potential energy (J).
   double kinetic_energy(const Vector4& q, const Vector4& dq) const noexcept;
   double potential_energy(const Vector4& q) const noexcept;

@@ -77,6 +77,10 @@ class PandaModel {
   Eigen::Isometry3d ee_pose(const Vector7& q) const noexcept;
   /// Zero Jacobian of the end-effector, base frame, rows [v; w] (m/rad; 1).
   Jacobian6x7 zero_jacobian(const Vector7& q) const noexcept;
+  /// O_T_EE and the zero Jacobian together from one KDL forward pass over the segment
+  /// frames (the Jacobian's columns [z_i x (p_ee - o_i); z_i] assembled from them): what
+  /// ee_pose() and zero_jacobian() give, at about half their joint cost (the plant's tick).
+  void ee_kinematics(const Vector7& q, Eigen::Isometry3d& ee, Jacobian6x7& j) const noexcept;
   /// Pose of the frame of link i = 1..7 (Craig frame i, after joint i) in the base frame.
   Eigen::Isometry3d link_pose(const Vector7& q, int link) const noexcept;
 
