@@ -4,7 +4,8 @@
 # Debian config file defines no imported target, only the library name.
 find_package(orocos_kdl 1.5 REQUIRED CONFIG)
 csef_add_library(sim
-  SOURCES src/panda_model.cpp src/human_arm.cpp src/coupled_plant.cpp src/trial.cpp
+  SOURCES src/panda_model.cpp src/human_arm.cpp src/coupled_plant.cpp src/sagittal_arm.cpp
+          src/trial.cpp
   PUBLIC csef::robot csef::planner csef::fields csef::runtime Eigen3::Eigen
   PRIVATE ${orocos_kdl_LIBRARIES})
 target_include_directories(csef_sim SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})

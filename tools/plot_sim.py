@@ -11,7 +11,8 @@ import sys
 from csef_plot import fail, pyplot, read_csv
 
 STYLE = {"csef": dict(color="tab:red", ls="-", lw=1.6, label="CSEF planner"),
-         "ptp": dict(color="0.15", ls=":", lw=1.6, label="PTP (min-jerk line)")}
+         "ptp": dict(color="0.15", ls=":", lw=1.6, label="PTP (min-jerk line)"),
+         "csef_online": dict(color="tab:blue", ls="--", lw=1.4, label="CSEF online")}
 
 
 def main():
@@ -23,6 +24,8 @@ def main():
     trials = list(dict.fromkeys(series["trial"]))
     method = np.array(series["method"])
     trial = np.array(series["trial"])
+    # The methods that ran, drawn in this order (PTP under the others).
+    methods = [m for m in ("ptp", "csef", "csef_online") if (method == m).any()]
 
     # Score over time.
     n = len(trials)
@@ -30,7 +33,7 @@ def main():
     rows = (n + cols - 1) // cols
     fig, axes = plt.subplots(rows, cols, figsize=(4.2 * cols, 2.8 * rows), squeeze=False)
     for ax, name in zip(axes.flat, trials):
-        for m in ("ptp", "csef"):
+        for m in methods:
             sel = (trial == name) & (method == m)
             if sel.any():
                 ax.plot(series["time"][sel], series["surrogate"][sel], **STYLE[m])
@@ -47,11 +50,12 @@ def main():
     # RMSE bars.
     fig, ax = plt.subplots(figsize=(6.4, 3.6))
     sm = np.array(summary["method"])
-    for i, m in enumerate(("csef", "ptp")):
+    width = 0.76 / max(len(methods), 1)
+    for i, m in enumerate(methods):
         sel = sm == m
         mean = [np.mean(summary["rmse_q%d" % j][sel]) for j in range(1, 5)]
         sd = [np.std(summary["rmse_q%d" % j][sel]) for j in range(1, 5)]
-        ax.bar(np.arange(4) + (i - 0.5) * 0.38, mean, 0.38, yerr=sd, capsize=3,
+        ax.bar(np.arange(4) + (i - (len(methods) - 1) / 2) * width, mean, width, yerr=sd, capsize=3,
                color=STYLE[m]["color"], alpha=0.8, label=STYLE[m]["label"])
     ax.set_xticks(range(4))
     ax.set_xticklabels(["q1 abduction", "q2 flexion", "q3 rotation", "q4 elbow"])
@@ -65,7 +69,7 @@ def main():
     fig = plt.figure(figsize=(6.4, 5.6))
     ax = fig.add_subplot(projection="3d")
     for name in trials:
-        for m in ("ptp", "csef"):
+        for m in methods:
             sel = (trial == name) & (method == m)
             if sel.any():
                 st = dict(STYLE[m])

@@ -25,6 +25,8 @@ Result<CoupledPlant> CoupledPlant::create(PandaModel robot, std::optional<HumanA
     return make_error("plant: intent_time_constant must be >= 0 s");
   if (!q0.allFinite() || !q_human0.allFinite())
     return make_error("plant: start postures must be finite");
+  if (human && human->options().planar && (q_human0(0) != 0.0 || q_human0(2) != 0.0))
+    return make_error("plant: the planar human starts with abduction q1 and rotation q3 at 0");
   CoupledPlant p(std::move(robot), std::move(human), options);
   p.state_.q = q0;
   p.state_.q_human = q_human0;
@@ -98,9 +100,22 @@ TickReport CoupledPlant::tick(const Vector7& tau_cmd) noexcept {
     const Vector7 ddq = t.m.llt().solve(tau + t.j.transpose() * wrench - t.c);
     if (human_) {
       const HumanArmOptions& ho = human_->options();
-      const Vector4 tau_h =
+      Vector4 tau_h =
           ho.stiffness * (state_.q_intent - state_.q_human) - ho.damping * state_.dq_human + t.gh;
-      const Vector4 ddqh = t.mh.llt().solve(tau_h - t.jh.transpose() * t.force - t.ch - t.gh);
+      const Vector4 rhs = tau_h - t.jh.transpose() * t.force - t.ch - t.gh;
+      Vector4 ddqh = Vector4::Zero();
+      if (ho.planar) {
+        // Abduction and rotation locked (q, dq, ddq = 0): the free rows of M ddq = rhs on
+        // flexion and elbow; the locked rows' torques are the joints' reactions.
+        Eigen::Matrix2d m2;
+        m2 << t.mh(1, 1), t.mh(1, 3), t.mh(3, 1), t.mh(3, 3);
+        const Eigen::Vector2d a = m2.llt().solve(Eigen::Vector2d(rhs(1), rhs(3)));
+        ddqh(1) = a(0);
+        ddqh(3) = a(1);
+        tau_h(0) = tau_h(2) = 0.0;
+      } else {
+        ddqh = t.mh.llt().solve(rhs);
+      }
       state_.dq_human += h * ddqh;
       state_.q_human += h * state_.dq_human;
       if (options_.intent_time_constant > 0.0 && std::isfinite(options_.intent_time_constant))

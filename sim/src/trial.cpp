@@ -10,6 +10,7 @@
 #include "csef/fields/rula_surrogate.hpp"
 #include "csef/robot/ergonomic_controller.hpp"
 #include "csef/robot/hand_to_robot.hpp"
+#include "csef/sim/sagittal_arm.hpp"
 
 namespace csef::sim {
 
@@ -71,32 +72,18 @@ Result<Vector4> ergonomic_posture(const runtime::Grid<4>& field, const fields::U
   return q_best;
 }
 
-Result<TrialResult> run_trial(const runtime::Grid<4>& field, const TrialSpec& spec, Method method) {
-  const auto wall0 = std::chrono::steady_clock::now();
-  const fields::UpperLimb4& arm = spec.arm;
-  TrialResult r;
-  TrialSummary& s = r.summary;
-  s.name = spec.name;
-  s.subject = spec.subject;
-  s.method = method;
+namespace {
 
-  // 1. The plan of the human posture (the online mode has none: its references are logged).
+// The executed trial, shared by both human models: r holds the plan (none online); f_e_at(q)
+// the baked CSEF at a 4-DoF posture; `field` the 4-DoF CSEF for the online mode (else null).
+template <class FieldAt>
+Result<TrialResult> execute(TrialResult r, const TrialSpec& spec, Method method, FieldAt f_e_at,
+                            const runtime::Grid<4>* field,
+                            std::chrono::steady_clock::time_point wall0) {
+  const fields::UpperLimb4& arm = spec.arm;
+  TrialSummary& s = r.summary;
   const bool online = method == Method::CsefOnline;
-  if (!online) {
-    const Eigen::Vector3d p0 = Eigen::Vector3d::Zero();  // task frame = shoulder frame
-    const planner::Plan plan =
-        method == Method::Csef
-            ? planner::plan_to_posture(field, arm, p0, spec.q_start, spec.q_target, spec.csef)
-            : planner::plan_ptp(field, arm, p0, spec.q_start, arm.fk(spec.q_target), spec.ptp);
-    s.plan_status = planner::to_string(plan.status);
-    if (plan.size() < 1)
-      return make_error(spec.name + ": " + to_string(method) + " planner: " + plan.message);
-    for (std::size_t k = 0; k < plan.size(); ++k) {
-      r.plan.push_back(plan.q[k].head<4>());
-      r.plan_time.push_back(plan.time.size() == plan.size() ? plan.time[k] : 0.0);
-    }
-    s.plan_duration = r.plan_time.back();
-  }
+  if (online && !field) return make_error(spec.name + ": the online mode needs the 4-DoF human");
 
   // 2. The robot at the start hand, the human holding its handle.
   Result<PandaModel> model = PandaModel::create();
@@ -131,7 +118,7 @@ Result<TrialResult> run_trial(const runtime::Grid<4>& field, const TrialSpec& sp
     eo.online.tol_rad = spec.online_tol;
     eo.max_lead_rad = spec.online_max_ahead;
     eo.mapping = robot::HandToRobot(spec.world_from_shoulder, Eigen::Isometry3d::Identity());
-    Result<Ergonomic> e = Ergonomic::create(field, arm, eo);
+    Result<Ergonomic> e = Ergonomic::create(*field, arm, eo);
     if (!e) return with_context(spec.name, e);
     ergo.emplace(std::move(*e));
     ergo->start(state, spec.q_start);
@@ -189,7 +176,7 @@ Result<TrialResult> run_trial(const runtime::Grid<4>& field, const TrialSpec& sp
 
     auto sur = fields::rula_surrogate(arm, qh);
     auto rula = fields::rula_score(arm, qh);
-    const double f_e = field.sample(qh).value;
+    const double f_e = f_e_at(qh);
     log.time.push_back(t);
     log.q.push_back(ps.q);
     log.dq.push_back(ps.dq);
@@ -238,6 +225,81 @@ Result<TrialResult> run_trial(const runtime::Grid<4>& field, const TrialSpec& sp
   s.sim_time = plant->state().time;
   s.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return r;
+}
+
+TrialResult named(const TrialSpec& spec, Method method) {
+  TrialResult r;
+  r.summary.name = spec.name;
+  r.summary.subject = spec.subject;
+  r.summary.method = method;
+  return r;
+}
+
+// The plan's postures (mapped by `to_limb` to the 4-DoF arm) and time stamps into r.
+template <class ToLimb>
+Result<void> keep_plan(const planner::Plan& plan, const TrialSpec& spec, Method method,
+                       TrialResult& r, ToLimb to_limb) {
+  r.summary.plan_status = planner::to_string(plan.status);
+  if (plan.size() < 1)
+    return make_error(spec.name + ": " + to_string(method) + " planner: " + plan.message);
+  for (std::size_t k = 0; k < plan.size(); ++k) {
+    r.plan.push_back(to_limb(plan.q[k]));
+    r.plan_time.push_back(plan.time.size() == plan.size() ? plan.time[k] : 0.0);
+  }
+  r.summary.plan_duration = r.plan_time.back();
+  return {};
+}
+
+}  // namespace
+
+Result<TrialResult> run_trial(const runtime::Grid<4>& field, const TrialSpec& spec, Method method) {
+  const auto wall0 = std::chrono::steady_clock::now();
+  const fields::UpperLimb4& arm = spec.arm;
+  TrialResult r = named(spec, method);
+  // The plan of the human posture (the online mode has none: its references are logged).
+  if (method != Method::CsefOnline) {
+    const Eigen::Vector3d p0 = Eigen::Vector3d::Zero();  // task frame = shoulder frame
+    const planner::Plan plan =
+        method == Method::Csef
+            ? planner::plan_to_posture(field, arm, p0, spec.q_start, spec.q_target, spec.csef)
+            : planner::plan_ptp(field, arm, p0, spec.q_start, arm.fk(spec.q_target), spec.ptp);
+    if (auto k = keep_plan(plan, spec, method, r,
+                           [](const fields::JointVector& q) { return Vector4(q.head<4>()); });
+        !k)
+      return make_error(k.error());
+  }
+  return execute(
+      std::move(r), spec, method, [&](const Vector4& q) { return field.sample(q).value; }, &field,
+      wall0);
+}
+
+Result<TrialResult> run_trial(const runtime::Grid<2>& field, const TrialSpec& planar_spec,
+                              Method method) {
+  const auto wall0 = std::chrono::steady_clock::now();
+  if (method == Method::CsefOnline)
+    return make_error(planar_spec.name + ": the online mode needs the 4-DoF human");
+  TrialSpec spec = planar_spec;
+  spec.human.planar = true;
+  const fields::PlanarArm2 planar = sagittal_planar_arm(spec.arm);
+  const Eigen::Vector2d p_start = planar_from_limb(spec.q_start),
+                        p_target = planar_from_limb(spec.q_target);
+  spec.q_start = limb_from_planar(p_start);  // q1 = q3 = 0
+  spec.q_target = limb_from_planar(p_target);
+  TrialResult r = named(spec, method);
+  const Eigen::Vector2d p0 = Eigen::Vector2d::Zero();
+  const planner::Plan plan =
+      method == Method::Csef
+          ? planner::plan_to_posture(field, planar, p0, p_start, p_target, spec.csef)
+          : planner::plan_ptp(field, planar, p0, p_start, planar.fk(p_target), spec.ptp);
+  if (auto k = keep_plan(plan, spec, method, r,
+                         [](const fields::JointVector& q) {
+                           return limb_from_planar(Eigen::Vector2d(q(0), q(1)));
+                         });
+      !k)
+    return make_error(k.error());
+  return execute(
+      std::move(r), spec, method,
+      [&](const Vector4& q) { return field.sample(planar_from_limb(q)).value; }, nullptr, wall0);
 }
 
 }  // namespace csef::sim

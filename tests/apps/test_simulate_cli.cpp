@@ -33,8 +33,22 @@ TEST_CASE("csef simulate runs a one-trial guidance scenario", "[sim][cli]") {
   CHECK(r.out.find("reduction vs PTP") != std::string::npos);
 }
 
+TEST_CASE("csef simulate runs the online mode beside PTP", "[sim][cli]") {
+  const auto dir = test::scratch_dir("simulate_online");
+  const test::Run r = test::csef_run(
+      {"simulate", tiny_config(dir, "[simulation]\nmethods = online, ptp\n[online]\ntimeout = 1\n"),
+       "--out", (dir / "out").string(), "--no-figures"});
+  INFO(r.err);
+  REQUIRE(r.code == 0);
+  CHECK(std::filesystem::exists(dir / "out/trials/S1_a_csef_online.h5"));
+  CHECK(std::filesystem::exists(dir / "out/trials/S1_a_ptp.h5"));
+  CHECK_FALSE(std::filesystem::exists(dir / "out/trials/S1_a_csef.h5"));
+  CHECK(r.out.find("| score online | score PTP | reduction vs PTP (%) |") != std::string::npos);
+}
+
 TEST_CASE("Shipped simulation configs parse", "[sim][cli]") {
-  for (const char* name : {"configs/sim_guidance.ini", "configs/sim_drilling.ini"}) {
+  for (const char* name :
+       {"configs/sim_guidance.ini", "configs/sim_drilling.ini", "configs/sim_guidance_2dof.ini"}) {
     auto c = cli::load_sim_config(test::source_path(name));
     INFO(c.error());
     REQUIRE(c.ok());
@@ -50,6 +64,9 @@ TEST_CASE("Bad simulation configs: one line, exit 2, nothing written", "[sim][cl
       {"[grasp]\nstiffness = -1\n", "grasp.stiffness = '-1': must be >= 0"},
       {"[robot]\nseed = 1, 2\n", "robot.seed = '1, 2': needs 7 comma-separated numbers"},
       {"[robot]\nfilter = 2\n", "robot.filter = '2': must be in (0, 1]"},
+      {"[simulation]\nmethods = csef, walk\n", "expected csef, ptp, online"},
+      {"[human]\nmodel = planar2\n", "needs a kind = csef, model = planar2 bake config"},
+      {"[subject.S1]\nheight = 1.7\n", "only with human.model = planar2"},
   };
   for (const auto& [extra, message] : cases) {
     const auto out = dir / "out";

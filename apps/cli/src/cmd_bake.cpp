@@ -26,39 +26,39 @@ void print_tsef(const BakeConfig& config, const metadata::WrittenField& f, std::
   const baker::TsefBakeStats& s = *f.tsef;
   double h3 = 1.0;
   for (const auto& a : f.axes) h3 *= a.axis.spacing();
-  out << "baked tsef " << config.model
-      << side_label(config, f.side)
-      << " (subject " << config.subject.name << ", task " << config.task << "): " << s.voxels
-      << " voxels in " << std::fixed << std::setprecision(2) << s.seconds << " s on " << s.threads
-      << " thread(s) (" << std::setprecision(0) << static_cast<double>(s.voxels) / std::max(s.seconds, 1e-9)
+  out << "baked tsef " << config.model << side_label(config, f.side) << " (subject "
+      << config.subject.name << ", task " << config.task << "): " << s.voxels << " voxels in "
+      << std::fixed << std::setprecision(2) << s.seconds << " s on " << s.threads << " thread(s) ("
+      << std::setprecision(0) << static_cast<double>(s.voxels) / std::max(s.seconds, 1e-9)
       << " voxels/s), " << s.reachable_voxels << " reachable (" << std::setprecision(4)
       << static_cast<double>(s.reachable_voxels) * h3 << (f.axes.size() == 3 ? " m^3" : " m^2")
       << "), max |FK(q*) - p| " << std::scientific << std::setprecision(1) << s.max_fk_error
-      << " m -> " << f.path << trees << "\n" << std::defaultfloat;
+      << " m -> " << f.path << trees << "\n"
+      << std::defaultfloat;
 }
 
 void print_csef(const BakeConfig& config, const metadata::WrittenField& f, std::ostream& out) {
   const baker::BakeStats& stats = *f.csef;
-  out << "baked " << f.kind << " " << config.model
-      << side_label(config, f.side)
-      << " (subject " << config.subject.name << ", task " << config.task << "): " << stats.nodes
-      << " nodes in " << std::fixed << std::setprecision(3) << stats.seconds << " s on "
-      << stats.threads << " thread(s), " << std::setprecision(1)
+  out << "baked " << f.kind << " " << config.model << side_label(config, f.side) << " (subject "
+      << config.subject.name << ", task " << config.task << "): " << stats.nodes << " nodes in "
+      << std::fixed << std::setprecision(3) << stats.seconds << " s on " << stats.threads
+      << " thread(s), " << std::setprecision(1)
       << 100.0 * static_cast<double>(stats.inside_nodes) / static_cast<double>(stats.nodes)
-      << "% inside Omega -> " << f.path << "\n" << std::defaultfloat;
+      << "% inside Omega -> " << f.path << "\n"
+      << std::defaultfloat;
 }
 
 }  // namespace
 
 int run_bake(const Args& args, std::ostream& out, std::ostream& err) {
   po::options_description desc("options");
-  desc.add_options()
-      ("config", po::value<std::string>()->required(), "bake config (INI), see configs/")
-      ("out,o", po::value<std::string>(), "output file (default: the config's output.file)")
-      ("threads,j", po::value<std::string>(), "OpenMP threads (default: all cores)")
-      ("quiet,q", "no progress bar")
-      ("max-memory", po::value<std::string>()->default_value("4G"),
-       "refuse grids whose outputs need more (bytes; K, M, G suffixes)");
+  desc.add_options()("config", po::value<std::string>()->required(),
+                     "bake config (INI), see configs/")(
+      "out,o", po::value<std::string>(), "output file (default: the config's output.file)")(
+      "threads,j", po::value<std::string>(), "OpenMP threads (default: all cores)")(
+      "quiet,q", "no progress bar")(
+      "max-memory", po::value<std::string>()->default_value("4G"),
+      "refuse grids whose outputs need more (bytes; K, M, G suffixes)");
   po::positional_options_description pos;
   pos.add("config", 1);
   ParsedCommand p = parse_command("bake", args, desc, pos, "CONFIG.ini [options]", out, err);
@@ -78,8 +78,7 @@ int run_bake(const Args& args, std::ostream& out, std::ostream& err) {
 
   Result<BakeConfig> config = load_bake_config(p.vm["config"].as<std::string>());
   if (!config) return err << "csef bake: " << config.error() << "\n", kExitBadInput;
-  const std::string path =
-      p.vm.count("out") ? p.vm["out"].as<std::string>() : config->output;
+  const std::string path = p.vm.count("out") ? p.vm["out"].as<std::string>() : config->output;
   if (path.empty())
     return err << "csef bake: no output file: give --out or output.file in " << config->path
                << "\n",

@@ -14,11 +14,10 @@ namespace po = boost::program_options;
 
 int run_query(const Args& args, std::istream& in, std::ostream& out, std::ostream& err) {
   po::options_description desc("options");
-  desc.add_options()
-      ("file", po::value<std::string>()->required(), "baked field (.h5)")
-      ("points,p", po::value<std::string>(), "CSV file, one point per line (default: stdin)")
-      ("interpolation,i", po::value<std::string>()->default_value("linear"),
-       "linear (n-linear, C0) or hermite (C1, needs stored gradients)");
+  desc.add_options()("file", po::value<std::string>()->required(), "baked field (.h5)")(
+      "points,p", po::value<std::string>(), "CSV file, one point per line (default: stdin)")(
+      "interpolation,i", po::value<std::string>()->default_value("linear"),
+      "linear (n-linear, C0) or hermite (C1, needs stored gradients)");
   po::positional_options_description pos;
   pos.add("file", 1);
   ParsedCommand p = parse_command("query", args, desc, pos, "FILE.h5 [--points CSV]", out, err);
@@ -57,7 +56,9 @@ int run_query(const Args& args, std::istream& in, std::ostream& out, std::ostrea
   for (int number = 1; std::getline(lines, line); ++number) {
     if (trim(line).empty() || trim(line).front() == '#') continue;
     Result<std::vector<double>> q = parse_coordinate_list(line);
-    if (!q) return err << "csef query: " << source << " line " << number << ": " << q.error() << "\n", kExitBadInput;
+    if (!q)
+      return err << "csef query: " << source << " line " << number << ": " << q.error() << "\n",
+             kExitBadInput;
     if (static_cast<int>(q->size()) != d)
       return err << "csef query: " << source << " line " << number << ": " << q->size()
                  << " coordinates, the field has " << d << "\n",

@@ -22,14 +22,16 @@ const char* action_level(int score) {
 
 int run_score(const Args& args, std::ostream& out, std::ostream& err) {
   po::options_description desc("options");
-  desc.add_options()
-      ("model,m", po::value<std::string>()->default_value(std::string(fields::UpperLimb4::kName)), "kinematic model (one the RULA assessor scores)")
-      ("q", po::value<std::string>()->required(), "posture q1,q2,q3,q4 in rad (pi/4 style allowed)")
-      ("subject,s", po::value<std::string>(),
-       "a bake config whose subject (segments, arm, limits) and [assessor] inputs to use")
-      ("arm", po::value<std::string>(), "right or left (default: the subject's first arm)");
+  desc.add_options()(
+      "model,m", po::value<std::string>()->default_value(std::string(fields::UpperLimb4::kName)),
+      "kinematic model (one the RULA assessor scores)")(
+      "q", po::value<std::string>()->required(), "posture q1,q2,q3,q4 in rad (pi/4 style allowed)")(
+      "subject,s", po::value<std::string>(),
+      "a bake config whose subject (segments, arm, limits) and [assessor] inputs to use")(
+      "arm", po::value<std::string>(), "right or left (default: the subject's first arm)");
   po::positional_options_description pos;
-  ParsedCommand p = parse_command("score", args, desc, pos, "--q a,b,c,d [--subject CONFIG]", out, err);
+  ParsedCommand p =
+      parse_command("score", args, desc, pos, "--q a,b,c,d [--subject CONFIG]", out, err);
   if (p.help) return kExitOk;
   if (!p.ok) return kExitBadInput;
   const std::string model = p.vm["model"].as<std::string>();
@@ -85,9 +87,9 @@ int run_score(const Args& args, std::ostream& out, std::ostream& err) {
       << joints[3] << ") rad, " << (side == fields::Side::Right ? "right" : "left") << " arm, L1 "
       << arm.segments().upper_arm << " m, L2 " << arm.segments().forearm << " m"
       << (inside ? "" : " (OUTSIDE the joint limits)") << "\n";
-  out << "angles    upper arm elevation " << a.elevation_deg << " deg, extension " << a.extension_deg
-      << " deg, abduction " << a.abduction_deg << " deg; elbow flexion " << a.elbow_flexion_deg
-      << " deg; hand lateral offset " << a.hand_lateral_m << " m\n";
+  out << "angles    upper arm elevation " << a.elevation_deg << " deg, extension "
+      << a.extension_deg << " deg, abduction " << a.abduction_deg << " deg; elbow flexion "
+      << a.elbow_flexion_deg << " deg; hand lateral offset " << a.hand_lateral_m << " m\n";
   out << "RULA      upper arm " << s->upper_arm << " (position " << s->upper_arm_position
       << (s->abducted ? ", +1 abducted" : "") << "), lower arm " << s->lower_arm
       << (s->across_midline ? " (+1 across the midline)" : "")

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <ostream>
 #include <random>
 #include <sstream>
@@ -143,7 +144,8 @@ int run_simulate(const Args& args, std::ostream& out, std::ostream& err) {
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
   for (const SimSubject& subject : c.subjects) {
     baker::BakeJob job = subject.field;
-    if (c.grid_points > 0) job.points.assign(4, c.grid_points);
+    const int dof = c.planar_human ? 2 : 4;
+    if (c.grid_points > 0) job.points.assign(dof, c.grid_points);
     baker::BakeOptions bo;
     bo.quiet = true;
     Result<std::vector<metadata::BakeProduct>> baked = metadata::csef_job_files(job, "", bo);
@@ -151,10 +153,21 @@ int run_simulate(const Args& args, std::ostream& out, std::ostream& err) {
     Result<runtime::AnyGrid> any = formats::to_runtime_grid(baked->front().file);
     if (!any) return fail(subject.field.path + ": " + any.error());
     const runtime::Grid<4>* grid = any->as<4>();
-    if (!grid) return fail(subject.field.path + ": the CSEF grid is not 4-D");
+    const runtime::Grid<2>* grid2 = any->as<2>();
+    if (c.planar_human ? !grid2 : !grid)
+      return fail(subject.field.path + ": the CSEF grid is not " + std::to_string(dof) + "-D");
     Result<fields::ArmModel> model = baker::arm_model(job, job.arms.front());
     if (!model) return fail(subject.field.path + ": " + model.error());
-    const auto* arm = std::get_if<fields::UpperLimb4>(&*model);
+    // The 2-DoF human's segments come from its height (a planar2 field is not sized).
+    std::optional<fields::UpperLimb4> sized;
+    if (c.planar_human) {
+      fields::Subject body;
+      body.height = subject.height;
+      Result<fields::UpperLimb4> a = fields::UpperLimb4::from_subject(body);
+      if (!a) return fail(subject.name + ": " + a.error());
+      sized = *a;
+    }
+    const auto* arm = c.planar_human ? &*sized : std::get_if<fields::UpperLimb4>(&*model);
     if (!arm) return fail(subject.field.path + ": not an upper_limb4 arm");
     const std::string side = job.arms.front() == fields::Side::Left ? "left" : "right";
 
@@ -182,8 +195,9 @@ int run_simulate(const Args& args, std::ostream& out, std::ostream& err) {
           spec.q_target = *q;
           spec.name += "_w" + std::to_string(w + 1);
         }
-        for (sim::Method m : {sim::Method::Csef, sim::Method::Ptp}) {
-          Result<sim::TrialResult> r = sim::run_trial(*grid, spec, m);
+        for (sim::Method m : c.methods) {
+          Result<sim::TrialResult> r =
+              grid2 ? sim::run_trial(*grid2, spec, m) : sim::run_trial(*grid, spec, m);
           if (!r) return fail(r.error());
           const std::string file = spec.name + "_" + sim::to_string(m) + ".h5";
           if (auto wr = write_log((dir / "trials" / file).string(), *r); !wr)
@@ -227,7 +241,8 @@ int run_simulate(const Args& args, std::ostream& out, std::ostream& err) {
 
   // Table II-like Markdown: per subject (and arm), mean +- sd over its trials, per method.
   std::ostringstream md;
-  md << "# " << c.scenario << " (" << summaries.size() / 2 << " trials x 2 methods)\n\n"
+  md << "# " << c.scenario << " (" << summaries.size() / c.methods.size() << " trials x "
+     << c.methods.size() << " methods)\n\n"
      << "Mean +- sd over the trials. Score: time average of the continuous RULA surrogate over "
         "the motion; reduction = (PTP - CSEF) / PTP of the mean scores. RMSE: planned vs "
         "executed human joints (rad). Effort proxy: integral of the squared human joint "
@@ -238,10 +253,27 @@ int run_simulate(const Args& args, std::ostream& out, std::ostream& err) {
   std::vector<std::string> order;
   for (const auto& s : summaries)
     if (std::find(order.begin(), order.end(), s.subject) == order.end()) order.push_back(s.subject);
+  // Mean score per method, and each other method's reduction against PTP when PTP ran.
+  const bool has_ptp =
+      std::find(c.methods.begin(), c.methods.end(), sim::Method::Ptp) != c.methods.end();
+  auto label = [](sim::Method m) {
+    return m == sim::Method::Csef ? "CSEF" : m == sim::Method::Ptp ? "PTP" : "online";
+  };
   std::ostringstream reductions;
-  reductions
-      << "\n| subject | score CSEF | score PTP | reduction vs PTP (%) |\n| --- | --- | --- | "
-         "--- |\n";
+  std::string rule = "| --- |";
+  reductions << "\n| subject |";
+  for (sim::Method m : c.methods) {
+    reductions << " score " << label(m) << " |";
+    rule += " --- |";
+  }
+  for (sim::Method m : c.methods)
+    if (has_ptp && m != sim::Method::Ptp) {
+      reductions << (c.methods.size() > 2 ? std::string(" ") + label(m) + " reduction"
+                                          : " reduction")
+                 << " vs PTP (%) |";
+      rule += " --- |";
+    }
+  reductions << "\n" << rule << "\n";
   for (const std::string& subj : order) {
     std::map<sim::Method, std::map<std::string, Stat>> st;
     for (const auto& s : summaries) {
@@ -256,7 +288,7 @@ int run_simulate(const Args& args, std::ostream& out, std::ostream& err) {
       m["tau"].v.push_back(s.max_torque);
       m["rate"].v.push_back(s.max_torque_rate);
     }
-    for (sim::Method m : {sim::Method::Csef, sim::Method::Ptp}) {
+    for (sim::Method m : c.methods) {
       auto& x = st[m];
       md << "| " << subj << " | " << sim::to_string(m) << " | " << x["score"].pm() << " | "
          << x["rula"].pm() << " | " << x["f_e"].pm() << " | " << x["rmse0"].pm() << " | "
@@ -264,10 +296,13 @@ int run_simulate(const Args& args, std::ostream& out, std::ostream& err) {
          << x["effort"].pm(1) << " | " << x["force"].pm(1) << " | " << x["tau"].pm(2) << " | "
          << x["rate"].pm(0) << " |\n";
     }
-    const double a = st[sim::Method::Csef]["score"].mean(),
-                 b = st[sim::Method::Ptp]["score"].mean();
-    reductions << "| " << subj << " | " << num(a, 3) << " | " << num(b, 3) << " | "
-               << num(b > 0 ? 100.0 * (b - a) / b : 0.0, 2) << " |\n";
+    reductions << "| " << subj << " |";
+    for (sim::Method m : c.methods) reductions << " " << num(st[m]["score"].mean(), 3) << " |";
+    const double b = st[sim::Method::Ptp]["score"].mean();
+    for (sim::Method m : c.methods)
+      if (has_ptp && m != sim::Method::Ptp)
+        reductions << " " << num(b > 0 ? 100.0 * (b - st[m]["score"].mean()) / b : 0.0, 2) << " |";
+    reductions << "\n";
   }
   md << reductions.str() << "\nSimulated " << num(simulated, 1) << " s in " << num(wall, 1)
      << " s of wall time (real-time factor " << num(wall > 0 ? simulated / wall : 0.0, 1) << ").\n";

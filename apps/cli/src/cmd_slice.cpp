@@ -11,10 +11,10 @@
 
 #include "command_line.hpp"
 #include "csef/cli/figure_script.hpp"
-#include "csef/metadata/attribute_names.hpp"
-#include "csef/metadata/attributes.hpp"
 #include "csef/cli/parse.hpp"
 #include "csef/formats/hdf5_io.hpp"
+#include "csef/metadata/attribute_names.hpp"
+#include "csef/metadata/attributes.hpp"
 
 namespace csef::cli {
 namespace po = boost::program_options;

@@ -29,13 +29,12 @@ void print(std::ostream& out, const char* label, const ErrorStats& s) {
 
 int run_verify(const Args& args, std::ostream& out, std::ostream& err) {
   po::options_description desc("options");
-  desc.add_options()
-      ("file", po::value<std::string>()->required(), "baked field (.h5)")
-      ("samples,n", po::value<std::string>()->default_value("20000"),
-       "random points (and as many random cell midpoints)")
-      ("tolerance,t", po::value<std::string>(),
-       "max |value error| (rad); default: half the weighted cell diagonal + float rounding")
-      ("seed", po::value<std::string>()->default_value("1"), "random seed");
+  desc.add_options()("file", po::value<std::string>()->required(), "baked field (.h5)")(
+      "samples,n", po::value<std::string>()->default_value("20000"),
+      "random points (and as many random cell midpoints)")(
+      "tolerance,t", po::value<std::string>(),
+      "max |value error| (rad); default: half the weighted cell diagonal + float rounding")(
+      "seed", po::value<std::string>()->default_value("1"), "random seed");
   po::positional_options_description pos;
   pos.add("file", 1);
   ParsedCommand p = parse_command("verify", args, desc, pos, "FILE.h5 [options]", out, err);
@@ -70,10 +69,12 @@ int run_verify(const Args& args, std::ostream& out, std::ostream& err) {
     Result<TsefVerifyReport> r = verify_tsef(file.value(), to);
     if (!r) return err << "csef verify: " << path << ": " << r.error() << "\n", kExitBadInput;
     out << std::setprecision(4);
-    out << "verify " << path << " against a brute-force ergonomic IK (dense joint sampling, "
+    out << "verify " << path
+        << " against a brute-force ergonomic IK (dense joint sampling, "
            "Newton projection, nullspace descent)\n"
         << "  " << r->voxels << " random reachable voxels: baked above brute force by at most "
-        << r->max_above << " rad, below by at most " << r->max_below << " rad; brute force found no "
+        << r->max_above << " rad, below by at most " << r->max_below
+        << " rad; brute force found no "
         << "solution at " << r->brute_missed << "\n"
         << "  stored q*: max |FK(q*) - p| " << r->max_fk_error << " m, max joint-limit excess "
         << r->max_limit_excess << " rad, max |F_e - f_e(q*)| " << r->max_qstar_mismatch << " rad\n"

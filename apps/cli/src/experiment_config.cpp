@@ -9,9 +9,8 @@
 #include <sstream>
 #include <type_traits>
 
-
-#include "csef/config/text_file.hpp"
 #include "csef/cli/parse.hpp"
+#include "csef/config/text_file.hpp"
 
 namespace csef::cli {
 
@@ -44,7 +43,8 @@ std::string mismatch(const BakeConfig& a, const BakeConfig& b) {
       (a.subject.upper && !same(*a.subject.upper, *b.subject.upper)))
     return "subject.lower/upper";
   const fields::Region &ra = a.csef.region, &rb = b.csef.region;
-  if (a.region_from_assessor() != b.region_from_assessor() || ra.kind != rb.kind) return "task.region";
+  if (a.region_from_assessor() != b.region_from_assessor() || ra.kind != rb.kind)
+    return "task.region";
   if (ra.kind != fields::RegionKind::Box &&
       (!same(ra.center, rb.center) || ra.epsilon != rb.epsilon))
     return "task.q_opt/epsilon";

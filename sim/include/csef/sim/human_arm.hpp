@@ -37,6 +37,11 @@ struct HumanArmOptions {
   /// Compliant-follower gains around the intent posture (Nm/rad, Nm s/rad).
   double stiffness = 5.0;
   double damping = 1.5;
+  /// The 2-DoF human (sim/sagittal_arm.hpp): abduction q1 and humeral rotation q3 locked at
+  /// 0, so the arm moves in its sagittal plane by flexion q2 and the elbow q4 alone. The
+  /// plant then integrates those two joints only; the locked joints' reactions are not
+  /// muscle torques and stay out of the effort.
+  bool planar = false;
 };
 
 class HumanArm {

@@ -94,6 +94,11 @@ struct TrialResult {
 /// Plans with `method` on the baked CSEF `field` of spec.arm and simulates the execution.
 /// Errors (one line): the robot cannot reach the start hand, the planner fails outright.
 Result<TrialResult> run_trial(const runtime::Grid<4>& field, const TrialSpec& spec, Method method);
+/// The 2-DoF human (sim/sagittal_arm.hpp): plans on the planar arm of spec.arm's sagittal
+/// plane with its baked 2-DoF CSEF `field` (planar joints, rad) and simulates the 4-DoF chain
+/// with abduction and rotation locked. spec's postures are 4-DoF ones (their q1 and q3 are
+/// set to 0); RULA is scored on the sagittal posture. Csef and Ptp only.
+Result<TrialResult> run_trial(const runtime::Grid<2>& field, const TrialSpec& spec, Method method);
 
 /// The posture of least baked f_e whose hand is at `hand` (m, shoulder frame), ties (inside
 /// Omega f_e = 0) broken by the lower RULA surrogate, over 720 swivel angles of both Euler

@@ -23,6 +23,9 @@ struct SimSubject {
   /// (yaw about z, rad; pi: facing the robot along -x).
   Eigen::Vector3d shoulder = Eigen::Vector3d(0.85, 0.1, 0.75);
   double yaw = 3.141592653589793;
+  /// Body height (m) that sizes the 2-DoF human's segments (human.model = planar2 only: a
+  /// planar2 field is not sized by the subject).
+  double height = 1.75;
 };
 
 struct SimStart {
@@ -33,6 +36,10 @@ struct SimStart {
 struct SimConfig {
   std::string path;
   std::string scenario = "guidance";  ///< guidance | drilling
+  /// human.model = planar2: the 2-DoF human (sim/sagittal_arm.hpp) on planar2 fields; starts
+  /// and guidance.target are then given as the planar arm's 2 joints (rad) and stored here
+  /// as their 4-DoF sagittal postures.
+  bool planar_human = false;
   std::vector<SimSubject> subjects;
   std::vector<SimStart> starts;
   sim::Vector4 target = sim::Vector4(0, 0, 0, 0.5235987755982988);  ///< guidance.target (rad)
@@ -44,6 +51,8 @@ struct SimConfig {
   std::uint64_t seed = 1;
   int grid_points =
       0;  ///< simulation.grid_points: nodes per axis of the bake (0: the bake config's)
+  /// simulation.methods: what every trial runs, in this order ("csef", "ptp", "online").
+  std::vector<sim::Method> methods = {sim::Method::Csef, sim::Method::Ptp};
   sim::TrialSpec base;  ///< the model, controller and planner options every trial shares
 };
 
