@@ -118,8 +118,11 @@ TickReport CoupledPlant::tick(const Vector7& tau_cmd) noexcept {
       }
       state_.dq_human += h * ddqh;
       state_.q_human += h * state_.dq_human;
+      const Vector4& toward = options_.intent_follows_reference && has_intent_reference_
+                                  ? intent_reference_
+                                  : state_.q_human;
       if (options_.intent_time_constant > 0.0 && std::isfinite(options_.intent_time_constant))
-        state_.q_intent += (h / options_.intent_time_constant) * (state_.q_human - state_.q_intent);
+        state_.q_intent += (h / options_.intent_time_constant) * (toward - state_.q_intent);
       rep.tau_human = tau_h;
       rep.effort += h * tau_h.squaredNorm();
     }

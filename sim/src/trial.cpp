@@ -206,6 +206,7 @@ Result<TrialResult> execute(TrialResult r, const TrialSpec& spec, Method method,
           std::max(s.max_torque_rate, (out.tau - tau_prev).cwiseAbs().maxCoeff() / dt);
     tau_prev = out.tau;
 
+    plant->set_intent_reference(q_plan);  // used when the intent follows the plan
     const TickReport rep = plant->tick(out.tau);
     s.effort += rep.effort;
     if (!rep.finite) {

@@ -34,6 +34,7 @@ const std::set<std::string> kKeys = {"simulation.scenario",
                                      "human.damping",
                                      "human.intent_time_constant",
                                      "human.model",
+                                     "human.intent",
                                      "grasp.stiffness",
                                      "grasp.damping",
                                      "robot.translational_stiffness",
@@ -121,6 +122,12 @@ Result<SimConfig> load_sim_config(const std::string& path) {
     if (model != "upper_limb4" && model != "planar2")
       return bad("human.model", "expected upper_limb4 or planar2");
     c.planar_human = model == "planar2";
+  }
+  if (values.count("human.intent")) {
+    const std::string intent(trim(values.at("human.intent")));
+    if (intent != "posture" && intent != "plan")
+      return bad("human.intent", "expected posture or plan");
+    c.base.plant.intent_follows_reference = intent == "plan";
   }
   if (c.planar_human && c.scenario != "guidance")
     return bad("human.model", "the 2-DoF human runs the guidance scenario only");

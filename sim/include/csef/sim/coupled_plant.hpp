@@ -34,6 +34,10 @@ struct PlantOptions {
   /// The human's intent posture follows its actual one with this time constant (s): the
   /// follower gives in to where it is led. 0 (or inf): the intent stays where it started.
   double intent_time_constant = 0.3;
+  /// true: the intent follows the posture set by set_intent_reference() (the trial gives the
+  /// planned human posture it guides toward: a subject who has learnt the motion and adopts
+  /// the guided posture, elbow swivel included) instead of the actual one. Same time constant.
+  bool intent_follows_reference = false;
 };
 
 struct PlantState {
@@ -64,6 +68,12 @@ class CoupledPlant {
   /// The measured state for the controller (q, dq, O_T_EE, zero Jacobian, Coriolis, mass, the
   /// grasp wrench as the external wrench estimate).
   robot::PandaState panda_state() const noexcept;
+  /// The posture (rad) the intent follows when options().intent_follows_reference; until it
+  /// is first set, the actual posture.
+  void set_intent_reference(const Vector4& q) noexcept {
+    intent_reference_ = q;
+    has_intent_reference_ = true;
+  }
   /// Advances one control period with the commanded torque (Nm, without gravity).
   TickReport tick(const Vector7& tau_cmd) noexcept;
 
@@ -103,6 +113,8 @@ class CoupledPlant {
   PlantOptions options_;
   PlantState state_;
   Eigen::Vector3d handle_ = Eigen::Vector3d::Zero();
+  Vector4 intent_reference_ = Vector4::Zero();
+  bool has_intent_reference_ = false;
 };
 
 /// Damped least-squares inverse kinematics of the end effector to `target` (m), from `seed`

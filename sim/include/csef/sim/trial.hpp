@@ -51,7 +51,7 @@ struct TrialSpec {
   double online_timeout = 8.0;
   /// How far the online reference may run ahead of the measured posture (rad,
   /// robot::ErgonomicOptions::max_lead_rad); 0: one step ahead.
-  double online_max_ahead = 0.15;
+  double online_max_ahead = 0.5;
 };
 
 /// Per-tick log (all vectors have ticks() entries).
