@@ -48,8 +48,9 @@ TEST_CASE("Guidance trial: CSEF and PTP plans executed in closed loop", "[sim][t
     CHECK(r->log.ticks() > 1000);
     CHECK(s.max_torque <= 87.0);
     CHECK(s.max_torque_rate <= 1000.0 * (1 + 1e-9));
-    // The online mode replans one step (1 mrad) ahead of the measured posture, so against a
-    // passive follower its pull is tiny (docs/simulation.md): only its safety is checked.
+    // The online mode leads the measured posture by at most max_lead, and the swivel the
+    // robot does not hold rarely meets its joint-space tolerance within this 3 s run
+    // (docs/simulation.md, section 4): only its safety is checked here.
     if (m == sim::Method::CsefOnline) continue;
     CHECK(s.plan_status == "reached");
     CHECK(r->plan.front() == spec.q_start);
