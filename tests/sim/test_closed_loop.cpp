@@ -149,3 +149,26 @@ TEST_CASE("Default impedance loop with friction and the human converges", "[sim]
   // The follower gives in (intent adapts), so the hand ends near the target.
   CHECK((plant->handle_position() - target.position).norm() < 0.02);
 }
+
+TEST_CASE("The intent follows the reference posture when told to, else the actual one",
+          "[sim][loop]") {
+  const Vector4 q_h0(0.4, 0.6, 0.2, -0.2), q_ref(0.1, 0.3, 0.0, 0.2);
+  for (bool follow : {false, true}) {
+    sim::PandaModel robot = panda();
+    sim::HumanArm h = human(robot, q_h0);
+    sim::PlantOptions o;
+    o.intent_follows_reference = follow;
+    auto plant = sim::CoupledPlant::create(std::move(robot), std::move(h), o, kReady, q_h0);
+    REQUIRE(plant.ok());
+    plant->set_intent_reference(q_ref);
+    const Vector4 q_before = plant->state().q_human;
+    plant->tick(Vector7::Zero());
+    // One substep of first-order relaxation with the 0.3 s time constant, toward the
+    // reference or toward the posture just integrated.
+    const sim::PlantState& s = plant->state();
+    const Vector4 toward = follow ? q_ref : s.q_human;
+    const Vector4 expected = q_h0 + (o.control_period / o.intent_time_constant) * (toward - q_h0);
+    CHECK((s.q_intent - expected).norm() < 1e-15);
+    CHECK((s.q_human - q_before).norm() < 1e-3);  // the arm itself barely moved in 1 ms
+  }
+}
