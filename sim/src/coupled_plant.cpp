@@ -25,6 +25,8 @@ Result<CoupledPlant> CoupledPlant::create(PandaModel robot, std::optional<HumanA
     return make_error("plant: intent_time_constant must be >= 0 s");
   if (!q0.allFinite() || !q_human0.allFinite())
     return make_error("plant: start postures must be finite");
+  if (human && human->options().planar && (q_human0(0) != 0.0 || q_human0(2) != 0.0))
+    return make_error("plant: the planar human starts with abduction q1 and rotation q3 at 0");
   CoupledPlant p(std::move(robot), std::move(human), options);
   p.state_.q = q0;
   p.state_.q_human = q_human0;
@@ -40,14 +42,13 @@ Result<CoupledPlant> CoupledPlant::create(PandaModel robot, std::optional<HumanA
 void CoupledPlant::update_terms() noexcept {
   Terms& t = terms_;
   const PlantState& s = state_;
-  t.ee = robot_.ee_pose(s.q);
-  t.j = robot_.zero_jacobian(s.q);
+  // g(q) is not needed: the Panda adds it to the commanded torque and the dynamics subtract
+  // it again, so it cancels exactly (tick()).
+  robot_.ee_kinematics(s.q, t.ee, t.j);
   t.m = robot_.mass(s.q);
   t.c = robot_.coriolis(s.q, s.dq);
-  t.g = robot_.gravity(s.q);
   if (!human_) return;
-  t.hand = human_->hand_position(s.q_human);
-  t.jh = human_->hand_jacobian(s.q_human);
+  human_->hand_kinematics(s.q_human, t.hand, t.jh);
   t.mh = human_->mass(s.q_human);
   t.ch = human_->coriolis(s.q_human, s.dq_human);
   t.gh = human_->gravity(s.q_human);
@@ -91,19 +92,37 @@ TickReport CoupledPlant::tick(const Vector7& tau_cmd) noexcept {
     Eigen::Matrix<double, 6, 1> wrench;
     wrench.head<3>() = t.force;
     wrench.tail<3>() = (t.ee.linear() * handle_).cross(t.force);
-    Vector7 tau = tau_cmd + t.g;
+    // M ddq + C dq + g = (tau_cmd + g) - tau_f + J^T w: the Panda's own gravity compensation
+    // and the gravity load cancel.
+    Vector7 tau = tau_cmd;
     if (options_.friction) tau -= panda_friction(state_.dq);
     rep.tau_applied = tau;
-    const Vector7 ddq = t.m.llt().solve(tau + t.j.transpose() * wrench - t.c - t.g);
+    const Vector7 ddq = t.m.llt().solve(tau + t.j.transpose() * wrench - t.c);
     if (human_) {
       const HumanArmOptions& ho = human_->options();
-      const Vector4 tau_h =
+      Vector4 tau_h =
           ho.stiffness * (state_.q_intent - state_.q_human) - ho.damping * state_.dq_human + t.gh;
-      const Vector4 ddqh = t.mh.llt().solve(tau_h - t.jh.transpose() * t.force - t.ch - t.gh);
+      const Vector4 rhs = tau_h - t.jh.transpose() * t.force - t.ch - t.gh;
+      Vector4 ddqh = Vector4::Zero();
+      if (ho.planar) {
+        // Abduction and rotation locked (q, dq, ddq = 0): the free rows of M ddq = rhs on
+        // flexion and elbow; the locked rows' torques are the joints' reactions.
+        Eigen::Matrix2d m2;
+        m2 << t.mh(1, 1), t.mh(1, 3), t.mh(3, 1), t.mh(3, 3);
+        const Eigen::Vector2d a = m2.llt().solve(Eigen::Vector2d(rhs(1), rhs(3)));
+        ddqh(1) = a(0);
+        ddqh(3) = a(1);
+        tau_h(0) = tau_h(2) = 0.0;
+      } else {
+        ddqh = t.mh.llt().solve(rhs);
+      }
       state_.dq_human += h * ddqh;
       state_.q_human += h * state_.dq_human;
+      const Vector4& toward = options_.intent_follows_reference && has_intent_reference_
+                                  ? intent_reference_
+                                  : state_.q_human;
       if (options_.intent_time_constant > 0.0 && std::isfinite(options_.intent_time_constant))
-        state_.q_intent += (h / options_.intent_time_constant) * (state_.q_human - state_.q_intent);
+        state_.q_intent += (h / options_.intent_time_constant) * (toward - state_.q_intent);
       rep.tau_human = tau_h;
       rep.effort += h * tau_h.squaredNorm();
     }

@@ -34,6 +34,10 @@ struct PlantOptions {
   /// The human's intent posture follows its actual one with this time constant (s): the
   /// follower gives in to where it is led. 0 (or inf): the intent stays where it started.
   double intent_time_constant = 0.3;
+  /// true: the intent follows the posture set by set_intent_reference() (the trial gives the
+  /// planned human posture it guides toward: a subject who has learnt the motion and adopts
+  /// the guided posture, elbow swivel included) instead of the actual one. Same time constant.
+  bool intent_follows_reference = false;
 };
 
 struct PlantState {
@@ -45,10 +49,12 @@ struct PlantState {
 /// What one control tick did (values of its last substep unless said otherwise).
 struct TickReport {
   Eigen::Vector3d force = Eigen::Vector3d::Zero();  ///< grasp force on the robot handle (N)
-  Vector7 tau_applied = Vector7::Zero();            ///< tau_cmd + g - friction (Nm), before J^T F
-  Vector4 tau_human = Vector4::Zero();              ///< human muscle torques (Nm)
-  double effort = 0.0;  ///< integral over the tick of |tau_human|^2 (N^2 m^2 s)
-  bool finite = true;   ///< false: the state became non-finite (the run must stop)
+  /// tau_cmd - friction (Nm), before J^T F: the net torque beside the gravity load, which the
+  /// Panda's own compensation (+ g) cancels.
+  Vector7 tau_applied = Vector7::Zero();
+  Vector4 tau_human = Vector4::Zero();  ///< human muscle torques (Nm)
+  double effort = 0.0;                  ///< integral over the tick of |tau_human|^2 (N^2 m^2 s)
+  bool finite = true;                   ///< false: the state became non-finite (the run must stop)
 };
 
 class CoupledPlant {
@@ -62,6 +68,12 @@ class CoupledPlant {
   /// The measured state for the controller (q, dq, O_T_EE, zero Jacobian, Coriolis, mass, the
   /// grasp wrench as the external wrench estimate).
   robot::PandaState panda_state() const noexcept;
+  /// The posture (rad) the intent follows when options().intent_follows_reference; until it
+  /// is first set, the actual posture.
+  void set_intent_reference(const Vector4& q) noexcept {
+    intent_reference_ = q;
+    has_intent_reference_ = true;
+  }
   /// Advances one control period with the commanded torque (Nm, without gravity).
   TickReport tick(const Vector7& tau_cmd) noexcept;
 
@@ -72,6 +84,8 @@ class CoupledPlant {
   /// Handle point (m) in the end-effector frame, and in the world.
   const Eigen::Vector3d& handle_in_ee() const noexcept { return handle_; }
   Eigen::Vector3d handle_position() const noexcept;
+  /// The human hand (grasp point) in the world now (m); zero without a human.
+  const Eigen::Vector3d& hand_position() const noexcept { return terms_.hand; }
   /// Grasp force on the robot handle now (N); zero without a human.
   Eigen::Vector3d grasp_force() const noexcept;
   /// Energy stored in the grasp spring (J).
@@ -83,7 +97,7 @@ class CoupledPlant {
     Eigen::Isometry3d ee = Eigen::Isometry3d::Identity();
     Jacobian6x7 j = Jacobian6x7::Zero();
     Matrix7 m = Matrix7::Identity();
-    Vector7 c = Vector7::Zero(), g = Vector7::Zero();
+    Vector7 c = Vector7::Zero();
     Eigen::Vector3d hand = Eigen::Vector3d::Zero(), force = Eigen::Vector3d::Zero();
     Eigen::Matrix<double, 3, 4> jh = Eigen::Matrix<double, 3, 4>::Zero();
     Matrix4 mh = Matrix4::Identity();
@@ -99,6 +113,8 @@ class CoupledPlant {
   PlantOptions options_;
   PlantState state_;
   Eigen::Vector3d handle_ = Eigen::Vector3d::Zero();
+  Vector4 intent_reference_ = Vector4::Zero();
+  bool has_intent_reference_ = false;
 };
 
 /// Damped least-squares inverse kinematics of the end effector to `target` (m), from `seed`

@@ -37,6 +37,11 @@ struct HumanArmOptions {
   /// Compliant-follower gains around the intent posture (Nm/rad, Nm s/rad).
   double stiffness = 5.0;
   double damping = 1.5;
+  /// The 2-DoF human (sim/sagittal_arm.hpp): abduction q1 and humeral rotation q3 locked at
+  /// 0, so the arm moves in its sagittal plane by flexion q2 and the elbow q4 alone. The
+  /// plant then integrates those two joints only; the locked joints' reactions are not
+  /// muscle torques and stay out of the effort.
+  bool planar = false;
 };
 
 class HumanArm {
@@ -58,6 +63,9 @@ class HumanArm {
   /// Hand (grasp point) position in the world (m) and its translational Jacobian (m/rad).
   Eigen::Vector3d hand_position(const Vector4& q) const noexcept;
   Eigen::Matrix<double, 3, 4> hand_jacobian(const Vector4& q) const noexcept;
+  /// Both of the above from one KDL forward pass over the segment frames (the plant's tick).
+  void hand_kinematics(const Vector4& q, Eigen::Vector3d& hand,
+                       Eigen::Matrix<double, 3, 4>& j) const noexcept;
   /// Kinetic energy (J, with the armature) and gravitational potential energy (J).
   double kinetic_energy(const Vector4& q, const Vector4& dq) const noexcept;
   double potential_energy(const Vector4& q) const noexcept;
