@@ -38,7 +38,7 @@ def main(argv):
     ax[2].legend()
     fig.suptitle(title)
     fig.tight_layout()
-    fig.savefig(out, dpi=100)
+    fig.savefig(out, dpi=100, format="png")
 
 
 if __name__ == "__main__":

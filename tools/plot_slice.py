@@ -44,7 +44,7 @@ def main(argv):
     ax.set_ylabel(ylabel)
     ax.set_title("\n".join(textwrap.wrap(title, 70)), fontsize=9)
     fig.tight_layout()
-    fig.savefig(out, dpi=100)
+    fig.savefig(out, dpi=100, format="png")
 
 
 if __name__ == "__main__":

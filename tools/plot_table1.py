@@ -3,7 +3,10 @@
 fig5_workspace.png  the four cases' hand paths over the TSEF F_e (task space, m);
 fig5_joint_space.png the same paths' postures over the CSEF f_e (joint space, rad).
 
-usage: plot_table1.py DIR   (reads tsef_field.csv, csef_field.csv, paths.csv, cases.csv)"""
+usage: plot_table1.py DIR   (reads tsef_field.csv, csef_field.csv, paths.csv, cases.csv)
+   or: plot_table1.py TSEF_FIELD.csv CSEF_FIELD.csv PATHS.csv CASES.csv WORKSPACE.png JOINT.png
+       (every file named, as `csef experiment` calls it on its staged outputs; PNG whatever
+       the names end with)"""
 import os
 import sys
 
@@ -54,24 +57,26 @@ def panels(plt, field, paths, cases, a, b, cols, unit, bar, title, out):
     axes[0][0].legend(loc="lower left", fontsize=8)
     fig.suptitle(title)
     fig.tight_layout()
-    fig.savefig(out, dpi=90)
+    fig.savefig(out, dpi=90, format="png")
 
 
 def main(argv):
-    if len(argv) != 2:
-        fail("usage: plot_table1.py DIR")
-    d = argv[1]
+    if len(argv) == 2:
+        names = ("tsef_field.csv", "csef_field.csv", "paths.csv", "cases.csv",
+                 "fig5_workspace.png", "fig5_joint_space.png")
+        files = [os.path.join(argv[1], n) for n in names]
+    elif len(argv) == 7:
+        files = argv[1:7]
+    else:
+        fail("usage: plot_table1.py DIR, or the four CSVs and the two PNGs")
     plt = pyplot()
-    tsef = read_csv(os.path.join(d, "tsef_field.csv"))
-    csef = read_csv(os.path.join(d, "csef_field.csv"))
-    paths = read_csv(os.path.join(d, "paths.csv"))
-    cases = read_csv(os.path.join(d, "cases.csv"))
+    tsef, csef, paths, cases = (read_csv(f) for f in files[:4])
     panels(plt, tsef, paths, cases, "x", "y", ("x", "y"), "m",
            "TSEF F_e (rad, weighted; white line: F_e = 0)",
-           "Hand paths over the TSEF (unreachable: blank)", os.path.join(d, "fig5_workspace.png"))
+           "Hand paths over the TSEF (unreachable: blank)", files[4])
     panels(plt, csef, paths, cases, "q1", "q2", ("q1", "q2"), "rad",
            "CSEF f_e (rad, weighted; white line: boundary of Omega)",
-           "Joint paths over the CSEF", os.path.join(d, "fig5_joint_space.png"))
+           "Joint paths over the CSEF", files[5])
 
 
 if __name__ == "__main__":

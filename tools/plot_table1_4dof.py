@@ -5,7 +5,9 @@ fig_4dof_hand_paths.png  the named cases' 3-D hand paths (task frame, m), one pa
 fig_4dof_f_e.png         f_e along each path over normalised time t / T, one panel per case,
                          one line per planner.
 
-usage: plot_table1_4dof.py DIR   (reads paths.csv and cases.csv)"""
+usage: plot_table1_4dof.py DIR   (reads paths.csv and cases.csv)
+   or: plot_table1_4dof.py PATHS.csv CASES.csv HAND_PATHS.png F_E.png
+       (every file named, as `csef experiment` calls it on its staged outputs)"""
 import os
 import sys
 
@@ -67,7 +69,7 @@ def hand_paths(plt, paths, cases, names, labels, out):
     cases_text = "; ".join("(%s) %s" % (n, labels.get(n, "")) for n in names)
     fig.suptitle("Hand paths of the 4-DoF cases (task frame, m), coloured by the analytic CSEF "
                  "f_e\n" + cases_text, fontsize=10)
-    fig.savefig(out, dpi=90)
+    fig.savefig(out, dpi=90, format="png")
 
 
 def f_e_profiles(plt, paths, names, labels, out):
@@ -90,28 +92,32 @@ def f_e_profiles(plt, paths, names, labels, out):
     axes[0][0].legend(loc="best", fontsize=8)
     fig.suptitle("f_e along the path (analytic CSEF at each waypoint's posture)")
     fig.tight_layout()
-    fig.savefig(out, dpi=90)
+    fig.savefig(out, dpi=90, format="png")
 
 
 def main(argv):
-    if len(argv) != 2:
-        fail("usage: plot_table1_4dof.py DIR")
-    d = argv[1]
+    if len(argv) == 2:
+        names = ("paths.csv", "cases.csv", "fig_4dof_hand_paths.png", "fig_4dof_f_e.png")
+        files = [os.path.join(argv[1], n) for n in names]
+    elif len(argv) == 5:
+        files = argv[1:5]
+    else:
+        fail("usage: plot_table1_4dof.py DIR, or the two CSVs and the two PNGs")
     plt = pyplot()
-    paths = read_csv(os.path.join(d, "paths.csv"))
-    cases = read_csv(os.path.join(d, "cases.csv"))
+    paths = read_csv(files[0])
+    cases = read_csv(files[1])
     for column in ("case", "planner", "t", "x", "y", "z", "f_e_csef"):
         if column not in paths:
-            fail("%s: no column '%s' (not a 4-DoF experiment?)" % (os.path.join(d, "paths.csv"),
+            fail("%s: no column '%s' (not a 4-DoF experiment?)" % (files[0],
                                                                   column))
     if len(paths["t"]) == 0:
-        fail("%s: no waypoints" % os.path.join(d, "paths.csv"))
+        fail("%s: no waypoints" % files[0])
     names = list(dict.fromkeys(paths["case"]))
     labels = {c: l.strip('"') for c, l in zip(cases["case"], cases["label"])}
     cases["target"] = {c: (x, y, z) for c, x, y, z in
                        zip(cases["case"], cases["target_x"], cases["target_y"], cases["target_z"])}
-    hand_paths(plt, paths, cases, names, labels, os.path.join(d, "fig_4dof_hand_paths.png"))
-    f_e_profiles(plt, paths, names, labels, os.path.join(d, "fig_4dof_f_e.png"))
+    hand_paths(plt, paths, cases, names, labels, files[2])
+    f_e_profiles(plt, paths, names, labels, files[3])
 
 
 if __name__ == "__main__":

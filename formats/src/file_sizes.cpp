@@ -20,6 +20,7 @@ Result<FileSizes> file_sizes(const std::string& path) {
     if (!header) return make_error(path + ": " + header.error());
 
     FileSizes sizes;
+    sizes.schema_version = header->version;
     std::error_code ec;
     sizes.file_bytes = std::filesystem::file_size(path, ec);
     if (ec) return make_error(path + ": cannot get the file size: " + ec.message());

@@ -1,5 +1,6 @@
 #include "csef/metadata/product_files.hpp"
 
+#include <fcntl.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -28,19 +29,43 @@ std::string hidden_name(const std::string& target, unsigned long n) {
   return (p.has_parent_path() ? p.parent_path() / name : fs::path(name)).string();
 }
 
+// Data first, then the names: otherwise a crash right after a rename could leave a target
+// name pointing at a file whose blocks never reached the disk.
+bool sync_file(const std::string& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return false;
+  const bool ok = ::fsync(fd) == 0;
+  ::close(fd);
+  return ok;
+}
+
 }  // namespace
 
 ProductFiles::~ProductFiles() {
+  for (const std::string& s : scratch_) ::unlink(s.c_str());
   if (committed_) return;
   for (const Entry& e : entries_) ::unlink(e.staged.c_str());  // ENOENT is fine
 }
 
+std::string ProductFiles::scratch(const std::string& beside) {
+  formats::remove_stale_temporaries(beside);
+  // Counters from 2e9, above every staged pair's: never a staged or a backup name.
+  const auto k = static_cast<unsigned long>(scratch_.size());
+  scratch_.push_back(hidden_name(beside, 2 * kStageBase + k));
+  return scratch_.back();
+}
+
 Result<std::string> ProductFiles::stage(const std::string& target) {
+  const fs::path p(target);
+  if (p.filename().empty()) return make_error(target + ": not a file name");
+  const fs::path dir = p.has_parent_path() ? p.parent_path() : fs::path(".");
   std::error_code ec;
+  if (!fs::is_directory(dir, ec))
+    return make_error(target + ": directory '" + dir.string() + "' does not exist");
   if (fs::is_directory(target, ec)) return make_error(target + ": is a directory");
   if (Result<void> ok = formats::check_output_target(target); !ok) return make_error(ok.error());
   for (const Entry& e : entries_)
-    if (e.target == target) return make_error(target + ": written twice by one bake");
+    if (e.target == target) return make_error(target + ": written twice by one command");
   formats::remove_stale_temporaries(target);
   const auto k = static_cast<unsigned long>(entries_.size());
   Entry e;
@@ -51,6 +76,12 @@ Result<std::string> ProductFiles::stage(const std::string& target) {
   return e.staged;
 }
 
+std::string ProductFiles::staged_path(const std::string& target) const {
+  for (const Entry& e : entries_)
+    if (e.target == target) return e.staged;
+  return {};
+}
+
 std::string ProductFiles::in_target_terms(std::string message) const {
   for (const Entry& e : entries_)
     for (std::size_t at; (at = message.find(e.staged)) != std::string::npos;)
@@ -59,6 +90,9 @@ std::string ProductFiles::in_target_terms(std::string message) const {
 }
 
 Result<void> ProductFiles::commit() {
+  for (const Entry& e : entries_)
+    if (!sync_file(e.staged))
+      return make_error(e.target + ": cannot sync the new file: " + std::strerror(errno));
   std::size_t done = 0;
   std::string failure;
   for (; done < entries_.size(); ++done) {

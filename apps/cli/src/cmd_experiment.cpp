@@ -121,10 +121,11 @@ int run_experiment(const Args& args, std::ostream& out, std::ostream& err) {
     config->seed = static_cast<std::uint64_t>(s.value());
   }
   const std::filesystem::path dir = p.vm["out"].as<std::string>();
+  // Refused before the run when it exists and is not a folder; created only when the outputs
+  // are ready, and removed again (when it was new and stays empty) if writing them fails.
   std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec || !std::filesystem::is_directory(dir))
-    return fail(dir.string() + ": cannot create the output folder");
+  if (std::filesystem::exists(dir, ec) && !std::filesystem::is_directory(dir, ec))
+    return fail(dir.string() + ": exists and is not a folder");
 
   Result<std::unique_ptr<PlanSession>> session = PlanSession::create(config.value(), true);
   if (!session) return fail(session.error());
@@ -276,28 +277,67 @@ int run_experiment(const Args& args, std::ostream& out, std::ostream& err) {
   }
   md << "\n(means over each planner's successful random cases)\n";
 
-  const std::vector<std::pair<std::string, std::string>> files = {{"table1.md", md.str()},
+  const bool created = !std::filesystem::exists(dir, ec);
+  std::filesystem::create_directories(dir, ec);
+  if (ec || !std::filesystem::is_directory(dir))
+    return fail(dir.string() + ": cannot create the output folder");
+  // Every output staged in `dir` and renamed into place together (path_output.hpp): a run
+  // that fails leaves the folder as it was.
+  bool written = false;
+  struct NewFolder {
+    const std::filesystem::path& dir;
+    bool created;
+    const bool& written;
+    ~NewFolder() {
+      std::error_code e;
+      if (created && !written) std::filesystem::remove(dir, e);  // only when empty
+    }
+  } new_folder{dir, created, written};
+  metadata::ProductFiles files;  // after new_folder: its staged files go first
+  auto file = [&](const char* name) { return (dir / name).string(); };
+  auto staged = [&](const char* name) { return files.staged_path(file(name)); };
+  const std::vector<std::pair<std::string, std::string>> texts = {{"table1.md", md.str()},
                                                                   {"table1.csv", csv.str()},
                                                                   {"cases.csv", cases_csv.str()},
                                                                   {"paths.csv", paths_csv.str()},
                                                                   {"random.csv", random_csv.str()}};
-  for (const auto& [name, text] : files)
-    if (Result<void> w = write_text_file((dir / name).string(), text); !w) return fail(w.error());
+  for (const auto& [name, text] : texts)
+    if (Result<void> w = write_text_file(files, file(name.c_str()), text); !w)
+      return fail(w.error());
   // Figures: the 2-DoF arm's over its fields' slices (Fig. 5), else 3-D hand paths and f_e
-  // profiles (the 4-DoF upper limb, whose fields have no 2-D picture).
+  // profiles (the 4-DoF upper limb, whose fields have no 2-D picture). The scripts read the
+  // staged CSVs and write staged PNGs.
   const bool figures = !p.vm.count("no-figures");
   const bool planar = dof == 2 && task == 2;
+  auto stage_all = [&](std::initializer_list<const char*> names) -> Result<void> {
+    for (const char* n : names)
+      if (Result<std::string> st = files.stage(file(n)); !st) return make_error(st.error());
+    return {};
+  };
   if (figures && planar) {
-    for (const auto& [name, file] :
+    for (const auto& [name, field] :
          {std::pair{"tsef_field.csv", &s.tsef_file()}, std::pair{"csef_field.csv", &s.csef_file()}})
-      if (Result<void> w = write_text_file((dir / name).string(), field_csv(*file)); !w)
+      if (Result<void> w = write_text_file(files, file(name), field_csv(*field)); !w)
         return fail(w.error());
-    if (Result<void> f = run_figure_script("plot_table1.py", {dir.string()}); !f)
-      return fail(f.error());
+    if (Result<void> st = stage_all({"fig5_workspace.png", "fig5_joint_space.png"}); !st)
+      return fail(st.error());
+    if (Result<void> f = run_figure_script(
+            "plot_table1.py",
+            {staged("tsef_field.csv"), staged("csef_field.csv"), staged("paths.csv"),
+             staged("cases.csv"), staged("fig5_workspace.png"), staged("fig5_joint_space.png")});
+        !f)
+      return fail(files.in_target_terms(f.error()));
   } else if (figures && task == 3) {
-    if (Result<void> f = run_figure_script("plot_table1_4dof.py", {dir.string()}); !f)
-      return fail(f.error());
+    if (Result<void> st = stage_all({"fig_4dof_hand_paths.png", "fig_4dof_f_e.png"}); !st)
+      return fail(st.error());
+    if (Result<void> f = run_figure_script(
+            "plot_table1_4dof.py", {staged("paths.csv"), staged("cases.csv"),
+                                    staged("fig_4dof_hand_paths.png"), staged("fig_4dof_f_e.png")});
+        !f)
+      return fail(files.in_target_terms(f.error()));
   }
+  if (Result<void> done = files.commit(); !done) return fail(done.error());
+  written = true;
   const char* figure_files = !figures    ? ""
                              : planar    ? ", fig5_workspace.png, fig5_joint_space.png"
                              : task == 3 ? ", fig_4dof_hand_paths.png, fig_4dof_f_e.png"

@@ -112,7 +112,10 @@ int run_inspect(const Args& args, std::ostream& out, std::ostream& err) {
 
   out << std::setprecision(6);
   out << "file      " << path << "\n";
-  out << "schema    " << formats::kSchemaName << " v" << formats::kSchemaVersion << "\n";
+  // The file's own version from its header (a version 1 file says v1), not the build's.
+  Result<formats::FileSizes> sizes = formats::file_sizes(path);
+  out << "schema    " << formats::kSchemaName << " v"
+      << (sizes ? std::to_string(sizes->schema_version) : std::string("?")) << "\n";
   out << "kind      " << f.kind << "\n";
   out << "axes      " << f.axes.size() << " (" << f.node_count() << " nodes)\n";
   for (const auto& a : f.axes)
@@ -152,7 +155,6 @@ int run_inspect(const Args& args, std::ostream& out, std::ostream& err) {
         << "% of nodes inside Omega (f_e <= 0)\n"
         << std::defaultfloat << std::setprecision(6);
   if (f.kind == "tsef") print_tsef(out, f);
-  Result<formats::FileSizes> sizes = formats::file_sizes(path);
   if (sizes) {
     out << "size      " << baker::format_bytes(sizes->file_bytes) << " on disk, "
         << baker::format_bytes(sizes->raw_bytes) << " raw, compression ratio " << std::fixed

@@ -84,18 +84,24 @@ int run_plan(const Args& args, std::ostream& out, std::ostream& err) {
 
   const std::string prefix = p.vm["out"].as<std::string>();
   if (plan.size() > 0) {
-    for (const auto& [path, res] :
-         {std::pair{prefix + ".csv", write_path_csv(prefix + ".csv", plan, s.dof(), s.task_dim())},
-          std::pair{prefix + ".h5", write_path_hdf5(prefix + ".h5", plan, s.dof(), s.task_dim())}})
-      if (!res) return fail(res.error());
+    // CSV, HDF5 and figure all staged, then renamed into place together (path_output.hpp).
+    metadata::ProductFiles files;
+    if (Result<void> w = write_path_csv(files, prefix + ".csv", plan, s.dof(), s.task_dim()); !w)
+      return fail(w.error());
+    if (Result<void> w = write_path_hdf5(files, prefix + ".h5", plan, s.dof(), s.task_dim()); !w)
+      return fail(w.error());
     if (!p.vm.count("no-figure")) {
+      Result<std::string> png = files.stage(prefix + ".png");
+      if (!png) return fail(png.error());
+      // The script reads the staged CSV (the other outputs are not in place yet).
       Result<void> fig = run_figure_script(
-          "plot_plan.py",
-          {prefix + ".csv", prefix + ".png", std::to_string(s.dof()), std::to_string(s.task_dim()),
-           std::string(to_string(kind.value())) + " planner, case " + pc.name + ": " +
-               planner::to_string(plan.status)});
-      if (!fig) return fail(fig.error());
+          "plot_plan.py", {files.staged_path(prefix + ".csv"), png.value(), std::to_string(s.dof()),
+                           std::to_string(s.task_dim()),
+                           std::string(to_string(kind.value())) + " planner, case " + pc.name +
+                               ": " + planner::to_string(plan.status)});
+      if (!fig) return fail(files.in_target_terms(fig.error()));
     }
+    if (Result<void> c = files.commit(); !c) return fail(c.error());
   }
   const planner::PathMetrics& m = r.metrics;
   out << to_string(kind.value()) << " planner, case " << pc.name << ": "

@@ -2,19 +2,17 @@
 // it by tools/plot_slice.py (matplotlib), looked up with the runtime (what a planner sees,
 // not the analytic field).
 #include <cmath>
-#include <filesystem>
 #include <fstream>
 #include <ostream>
 #include <sstream>
 
-#include <unistd.h>
-
 #include "command_line.hpp"
 #include "csef/cli/figure_script.hpp"
+#include "csef/cli/parse.hpp"
+#include "csef/cli/path_output.hpp"
+#include "csef/formats/hdf5_io.hpp"
 #include "csef/metadata/attribute_names.hpp"
 #include "csef/metadata/attributes.hpp"
-#include "csef/cli/parse.hpp"
-#include "csef/formats/hdf5_io.hpp"
 
 namespace csef::cli {
 namespace po = boost::program_options;
@@ -74,16 +72,29 @@ int run_slice(const Args& args, std::ostream& out, std::ostream& err) {
   const runtime::Axis& X = grid->axes()[ax];
   const runtime::Axis& Y = grid->axes()[ay];
   std::vector<double> g(static_cast<std::size_t>(d));
-  // The PNG is drawn from the CSV: without --csv it goes to a temporary beside the PNG.
+  // Every output staged and renamed into place together (path_output.hpp). The PNG is drawn
+  // from the CSV: without --csv that is a scratch file beside the PNG, removed at the end.
+  metadata::ProductFiles files;
   const bool keep_csv = p.vm.count("csv") != 0;
-  const std::string csv_path =
-      keep_csv ? p.vm["csv"].as<std::string>()
-               : (std::filesystem::path(p.vm["png"].as<std::string>()).parent_path() /
-                  ("." + std::filesystem::path(p.vm["png"].as<std::string>()).filename().string() +
-                   ".csv.tmp." + std::to_string(getpid())))
-                     .string();
-  std::ofstream csv(csv_path);
-  if (!csv) return err << "csef slice: " << csv_path << ": cannot write\n", kExitBadInput;
+  const std::string csv_target = keep_csv ? p.vm["csv"].as<std::string>() : std::string();
+  std::string csv_path;
+  if (keep_csv) {
+    Result<std::string> staged = files.stage(csv_target);
+    if (!staged) return err << "csef slice: " << staged.error() << "\n", kExitBadInput;
+    csv_path = staged.value();
+  }
+  std::string png_path;
+  if (p.vm.count("png")) {
+    Result<std::string> staged = files.stage(p.vm["png"].as<std::string>());
+    if (!staged) return err << "csef slice: " << staged.error() << "\n", kExitBadInput;
+    png_path = staged.value();
+    if (!keep_csv) csv_path = files.scratch(p.vm["png"].as<std::string>());
+  }
+  const std::string csv_name =
+      keep_csv ? csv_target : p.vm["png"].as<std::string>() + " (the CSV it is drawn from)";
+  // Streamed (4096^2 pixels are a GB of text), to the staged or scratch path only.
+  std::ofstream csv(csv_path, std::ios::binary);
+  if (!csv) return err << "csef slice: " << csv_name << ": cannot write\n", kExitBadInput;
   csv << file->axes[ax].name << "," << file->axes[ay].name << ",value,g_" << file->axes[ax].name
       << ",g_" << file->axes[ay].name << ",status\n";
   // Task-space fields hold a penalty where unreachable: drawn grey, kept out of the range.
@@ -112,21 +123,22 @@ int run_slice(const Args& args, std::ostream& out, std::ostream& err) {
     }
   }
   csv.close();
-  if (!csv) return err << "csef slice: " << csv_path << ": write failed\n", kExitBadInput;
+  if (!csv) return err << "csef slice: " << csv_name << ": write failed\n", kExitBadInput;
   if (p.vm.count("png")) {
     std::ostringstream range;
     range.precision(17);
     range << (std::isfinite(cut) ? cut : -1.0);
     const std::string title = path + ": " + file->value.long_name;
-    Result<void> fig = run_figure_script("plot_slice.py",
-                                         {csv_path, p.vm["png"].as<std::string>(),
-                                          file->axes[ax].name + " (" + file->axes[ax].units + ")",
-                                          file->axes[ay].name + " (" + file->axes[ay].units + ")",
-                                          "value (" + file->value.units + ")", range.str(), title});
-    std::error_code ec;
-    if (!keep_csv) std::filesystem::remove(csv_path, ec);
-    if (!fig) return err << "csef slice: " << fig.error() << "\n", kExitBadInput;
+    Result<void> fig = run_figure_script(
+        "plot_slice.py",
+        {csv_path, png_path, file->axes[ax].name + " (" + file->axes[ax].units + ")",
+         file->axes[ay].name + " (" + file->axes[ay].units + ")",
+         "value (" + file->value.units + ")", range.str(), title});
+    if (!fig)
+      return err << "csef slice: " << files.in_target_terms(fig.error()) << "\n", kExitBadInput;
   }
+  if (Result<void> c = files.commit(); !c)
+    return err << "csef slice: " << c.error() << "\n", kExitBadInput;
   out << "slice of " << path << " over " << file->axes[ax].name << " x " << file->axes[ay].name
       << ": value " << lo << " .. " << hi << " " << file->value.units
       << " (white: Omega, grey: unreachable, dark lines every 0.25)\n";

@@ -1,33 +1,15 @@
 #include "csef/cli/path_output.hpp"
 
+#include <cerrno>
 #include <cstdio>
-#include <filesystem>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 
 #include <hdf5.h>
 #include <hdf5_hl.h>
-#include <unistd.h>
 
 namespace csef::cli {
-
-namespace {
-std::string temp_name(const std::string& path) {
-  const std::filesystem::path p(path);
-  return (p.parent_path() / ("." + p.filename().string() + ".tmp." + std::to_string(getpid())))
-      .string();
-}
-
-Result<void> commit(const std::string& temp, const std::string& path) {
-  std::error_code ec;
-  std::filesystem::rename(temp, path, ec);
-  if (ec) {
-    std::filesystem::remove(temp, ec);
-    return make_error(path + ": cannot write (" + ec.message() + ")");
-  }
-  return {};
-}
-}  // namespace
 
 std::string path_csv_header(int dof, int task_dim) {
   std::string h = "t";
@@ -49,36 +31,53 @@ std::string path_csv_rows(const planner::Plan& plan, const std::string& prefix) 
   return o.str();
 }
 
+Result<void> write_text_to(const std::string& path, const std::string& text,
+                           const std::string& what) {
+  // O_EXCL semantics are not needed: a staged name is fresh, and a scratch name belongs to
+  // this process (its pid is in the name).
+  std::FILE* f = std::fopen(path.c_str(), "wb");
+  if (!f) return make_error(what + ": cannot write: " + std::strerror(errno));
+  const bool wrote = std::fwrite(text.data(), 1, text.size(), f) == text.size();
+  const int err = errno;
+  const bool closed = std::fclose(f) == 0;
+  if (!wrote || !closed)
+    return make_error(what + ": write failed: " + std::strerror(wrote ? errno : err));
+  return {};
+}
+
+Result<void> write_text_file(metadata::ProductFiles& files, const std::string& path,
+                             const std::string& text) {
+  Result<std::string> staged = files.stage(path);
+  if (!staged) return make_error(staged.error());
+  return write_text_to(staged.value(), text, path);
+}
+
 Result<void> write_text_file(const std::string& path, const std::string& text) {
-  const std::string temp = temp_name(path);
-  {
-    std::ofstream f(temp, std::ios::binary);
-    if (!f) return make_error(path + ": cannot write");
-    f << text;
-    f.flush();
-    if (!f) {
-      std::error_code ec;
-      std::filesystem::remove(temp, ec);
-      return make_error(path + ": write failed");
-    }
-  }
-  return commit(temp, path);
+  metadata::ProductFiles files;
+  if (Result<void> w = write_text_file(files, path, text); !w) return w;
+  return files.commit();
 }
 
-Result<void> write_path_csv(const std::string& path, const planner::Plan& plan, int dof,
-                            int task_dim) {
-  return write_text_file(path, path_csv_header(dof, task_dim) + "\n" + path_csv_rows(plan));
+Result<void> write_path_csv(metadata::ProductFiles& files, const std::string& path,
+                            const planner::Plan& plan, int dof, int task_dim) {
+  return write_text_file(files, path, path_csv_header(dof, task_dim) + "\n" + path_csv_rows(plan));
 }
 
-Result<void> write_path_hdf5(const std::string& path, const planner::Plan& plan, int dof,
-                             int task_dim) {
-  const std::string temp = temp_name(path);
+Result<void> write_path_hdf5(metadata::ProductFiles& files, const std::string& path,
+                             const planner::Plan& plan, int dof, int task_dim) {
+  Result<std::string> staged = files.stage(path);
+  if (!staged) return make_error(staged.error());
   H5E_auto2_t old_func = nullptr;
   void* old_data = nullptr;
   H5Eget_auto2(H5E_DEFAULT, &old_func, &old_data);
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors become messages, not stderr dumps
-  const hid_t f = H5Fcreate(temp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-  bool ok = f >= 0;
+  // Built in memory (the core driver without a backing store) and written by csef: HDF5
+  // never meets an I/O error (a full disk), which its shutdown does not survive.
+  const hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
+  bool ok = fapl >= 0 && H5Pset_fapl_core(fapl, 64 * 1024, 0) >= 0;
+  const hid_t f = ok ? H5Fcreate(staged->c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl) : -1;
+  if (fapl >= 0) H5Pclose(fapl);
+  ok = ok && f >= 0;
   const auto n = static_cast<hsize_t>(plan.size());
   std::vector<double> t(plan.size(), 0.0), q(plan.size() * dof), hand(plan.size() * task_dim);
   for (std::size_t k = 0; k < plan.size(); ++k) {
@@ -107,14 +106,21 @@ Result<void> write_path_hdf5(const std::string& path, const planner::Plan& plan,
          H5LTset_attribute_string(f, "/", "status", planner::to_string(plan.status)) >= 0 &&
          H5LTset_attribute_string(f, "/", "message", plan.message.c_str()) >= 0;
   }
+  std::string image;
+  if (ok && H5Fflush(f, H5F_SCOPE_GLOBAL) >= 0) {
+    const ssize_t size = H5Fget_file_image(f, nullptr, 0);
+    ok = size > 0;
+    if (ok) {
+      image.resize(static_cast<std::size_t>(size));
+      ok = H5Fget_file_image(f, image.data(), image.size()) == size;
+    }
+  } else {
+    ok = false;
+  }
   if (f >= 0) ok = H5Fclose(f) >= 0 && ok;
   H5Eset_auto2(H5E_DEFAULT, old_func, old_data);
-  if (!ok) {
-    std::error_code ec;
-    std::filesystem::remove(temp, ec);
-    return make_error(path + ": cannot write HDF5");
-  }
-  return commit(temp, path);
+  if (!ok) return make_error(path + ": cannot build the HDF5 file");
+  return write_text_to(staged.value(), image, path);
 }
 
 }  // namespace csef::cli

@@ -39,10 +39,12 @@ Result<void> write_field(const std::string& path, const FieldFile& field,
 /// Never throws (out of memory is an error too).
 Result<FieldFile> read_field(const std::string& path);
 
-/// Sizes for `csef inspect`.
+/// Sizes and the header for `csef inspect`.
 struct FileSizes {
   std::uint64_t file_bytes = 0;  ///< size of the file on disk, bytes
   std::uint64_t raw_bytes = 0;   ///< uncompressed bytes of all layers (elements x 4), bytes
+  /// The file's csef_schema_version (kOldestSchemaVersion..kSchemaVersion), not the build's.
+  std::int64_t schema_version = 0;
 };
 /// Reads only the header and dataset shapes (no layer data). Errors as read_field for
 /// missing/non-HDF5/truncated files and wrong schema or version.
