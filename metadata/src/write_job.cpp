@@ -3,6 +3,7 @@
 #include "csef/formats/hdf5_io.hpp"
 #include "csef/formats/octomap_io.hpp"
 #include "csef/metadata/job_files.hpp"
+#include "csef/metadata/peak_memory.hpp"
 #include "csef/metadata/product_files.hpp"
 
 namespace csef::metadata {
@@ -29,10 +30,12 @@ Result<std::vector<WrittenField>> write_tsef(const baker::BakeJob& job, const st
       const std::string ergo = with_suffix(p.path, ".ot"), color = with_suffix(p.path, ".color.ot");
       Result<std::string> e = files.stage(ergo);
       if (!e) return make_error(e.error());
-      if (Result<void> w = formats::write_ergo_octree(e.value(), p.file); !w) return fail(w.error());
+      if (Result<void> w = formats::write_ergo_octree(e.value(), p.file); !w)
+        return fail(w.error());
       Result<std::string> c = files.stage(color);
       if (!c) return make_error(c.error());
-      if (Result<void> w = formats::write_color_octree(c.value(), p.file); !w) return fail(w.error());
+      if (Result<void> w = formats::write_color_octree(c.value(), p.file); !w)
+        return fail(w.error());
       f.trees = {ergo, color};
     }
     written.push_back(std::move(f));
@@ -52,6 +55,11 @@ std::string with_suffix(const std::string& path, const std::string& suffix) {
 
 Result<std::vector<WrittenField>> write_job(const baker::BakeJob& job, const std::string& output,
                                             const baker::BakeOptions& options) {
+  // max_memory bounds the whole run's peak, planned before anything is baked
+  // (peak_memory.hpp). A job whose grid cannot be planned gets the bake's own error below.
+  if (Result<PeakPlan> plan = plan_peak(job); plan)
+    if (Result<void> ok = check_peak(job, plan.value(), options.max_memory); !ok)
+      return make_error(ok.error());
   if (job.kind == "tsef") return write_tsef(job, output, options);
   baker::BakeOptions o = options;
   o.store_gradient = job.store_gradient;

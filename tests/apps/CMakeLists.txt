@@ -1,6 +1,8 @@
 csef_add_test(cli_tests SOURCES test_parse.cpp test_config.cpp test_commands.cpp test_assessor.cpp test_tsef_cli.cpp LIBS csef_cli)
 csef_add_test(plan_cli_tests SOURCES test_plan_cli.cpp LIBS csef_cli)
-csef_add_test(hardening_cli_tests SOURCES test_hardening.cpp LIBS csef_cli)
+csef_add_test(hardening_cli_tests
+  SOURCES test_hardening.cpp test_hardening_outputs.cpp test_hardening_memory.cpp LIBS csef_cli)
+add_dependencies(hardening_cli_tests csef)  # the memory test measures the tool as a child
 target_include_directories(hardening_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/apps/cli/src)
 # CSEF_SANITIZED: 1 in a sanitizer build (CSEF_SANITIZE set), where the slowest end-to-end
 # bakes run on lighter grids (cli_harness.hpp, light_config; docs/benchmarks.md, "CI time").

@@ -213,6 +213,10 @@ TEST_CASE("a file without its definition checksum is refused; version 1 files ar
   INFO(r.error());
   REQUIRE(r.ok());
   CHECK(identical(r.value(), original));
+  // What `csef inspect` prints: the file's version, not the build's.
+  auto sizes = file_sizes(path);
+  REQUIRE(sizes.ok());
+  CHECK(sizes->schema_version == 1);
 }
 
 TEST_CASE("external storage, external links and soft links are refused", "[formats][integrity]") {

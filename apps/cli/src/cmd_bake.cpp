@@ -58,7 +58,7 @@ int run_bake(const Args& args, std::ostream& out, std::ostream& err) {
       ("threads,j", po::value<std::string>(), "OpenMP threads (default: all cores)")
       ("quiet,q", "no progress bar")
       ("max-memory", po::value<std::string>()->default_value("4G"),
-       "refuse grids whose outputs need more (bytes; K, M, G suffixes)");
+       "refuse a bake whose planned peak memory (the whole process) is larger (bytes; K, M, G)");
   po::positional_options_description pos;
   pos.add("config", 1);
   ParsedCommand p = parse_command("bake", args, desc, pos, "CONFIG.ini [options]", out, err);

@@ -32,7 +32,9 @@ std::string with_suffix(const std::string& path, const std::string& suffix);
 
 /// Bakes every arm of `job` (kind csef or tsef) and writes each to
 /// arm_output_path(output, side, several arms). options.threads, quiet and max_memory apply
-/// to both kinds; the gradient layer is stored when job.store_gradient (options.store_gradient
+/// to both kinds; max_memory bounds the planned peak of the whole run (peak_memory.hpp: what
+/// the process holds, the bakes, the files in memory) and a job above it is refused before
+/// anything is baked; the gradient layer is stored when job.store_gradient (options.store_gradient
 /// is ignored). Every arm is baked before the first file is written, and the product is
 /// all-or-nothing: every file (all arms, and a TSEF's trees) is staged beside its target and
 /// only then are all renamed into place (ProductFiles), so a failed bake or write leaves the

@@ -1,0 +1,157 @@
+// --max-memory bounds the peak resident size of the whole bake, not an estimate of its arrays:
+// csef bakes (analytic region, assessor region on both arms) and a TSEF bake with its trees
+// run as child processes of the csef tool under a limit just above their planned peak, and
+// the kernel's count of their peak (ru_maxrss of the child) must stay under the limit; a
+// limit below the plan is refused before anything is written (docs/hardening.md, "Memory").
+// A resource bound, not a timing. Skipped under the sanitizers (their shadow memory is not
+// the tool's).
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
+#include <vector>
+
+#include "cli_harness.hpp"
+
+extern char** environ;
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct MemoryChild {
+  int status = -1;
+  long max_rss_kib = 0;  // ru_maxrss: KiB on Linux
+};
+
+// Runs build/apps/csef with `args`, stdout and stderr to `log`.
+MemoryChild memory_run(const std::vector<std::string>& args, const std::string& log) {
+  const std::string exe = std::string(CSEF_BINARY_DIR) + "/apps/csef";
+  std::vector<std::string> all{exe};
+  all.insert(all.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (std::string& a : all) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
+  posix_spawn_file_actions_adddup2(&actions, 1, 2);
+  pid_t pid = -1;
+  MemoryChild c;
+  const int rc = posix_spawn(&pid, exe.c_str(), &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (rc != 0) return c;
+  struct rusage usage {};
+  if (::wait4(pid, &c.status, 0, &usage) == pid) c.max_rss_kib = usage.ru_maxrss;
+  return c;
+}
+
+std::string memory_slurp(const std::string& path) {
+  std::ifstream in(path);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// The planned peak in MiB, read from the refusal under a 1 KiB limit ("needs up to X MiB").
+double memory_planned_mib(const std::string& config, const fs::path& dir) {
+  const std::string log = (dir / "plan.log").string();
+  const MemoryChild c = memory_run(
+      {"bake", config, "--out", (dir / "plan.h5").string(), "-q", "--max-memory", "1K"}, log);
+  const std::string text = memory_slurp(log);
+  INFO(text);
+  REQUIRE(WIFEXITED(c.status));
+  REQUIRE(WEXITSTATUS(c.status) != 0);
+  const std::size_t at = text.find("needs up to ");
+  REQUIRE(at != std::string::npos);
+  const double v = std::stod(text.substr(at + 12));
+  REQUIRE(text.find(" MiB at its peak", at) != std::string::npos);
+  CHECK_FALSE(fs::exists(dir / "plan.h5"));
+  return v;
+}
+
+// Bakes `config` to dir/out, which writes `outputs` (e.g. a.h5 gives a_right.h5, a_left.h5).
+void memory_check_bake(const std::string& config, const fs::path& dir, const std::string& out,
+                       const std::vector<std::string>& outputs) {
+  const double planned = memory_planned_mib(config, dir);
+  // The limit: the plan rounded up to a whole MiB. The bake must run, and stay under it.
+  const auto limit_mib = static_cast<long>(std::ceil(planned)) + 1;
+  const std::string log = (dir / "bake.log").string();
+  const MemoryChild c = memory_run({"bake", config, "--out", (dir / out).string(), "-q",
+                                    "--max-memory", std::to_string(limit_mib) + "M"},
+                                   log);
+  INFO(memory_slurp(log));
+  INFO("planned " << planned << " MiB, limit " << limit_mib << " MiB, peak "
+                  << c.max_rss_kib / 1024.0 << " MiB");
+  REQUIRE(WIFEXITED(c.status));
+  REQUIRE(WEXITSTATUS(c.status) == 0);
+  CHECK(c.max_rss_kib > 0);
+  CHECK(c.max_rss_kib <= limit_mib * 1024);
+  for (const std::string& o : outputs) CHECK(fs::exists(dir / o));
+  // Under the peak by a megabyte less than the plan: refused, nothing written.
+  for (const std::string& o : outputs) fs::remove(dir / o);
+  const MemoryChild refused =
+      memory_run({"bake", config, "--out", (dir / out).string(), "-q", "--max-memory",
+                  std::to_string(static_cast<long>(std::floor(planned)) - 1) + "M"},
+                 log);
+  CHECK(WEXITSTATUS(refused.status) != 0);
+  CHECK(memory_slurp(log).find("max_memory allows") != std::string::npos);
+  for (const std::string& o : outputs) CHECK_FALSE(fs::exists(dir / o));
+}
+
+}  // namespace
+
+TEST_CASE("bake --max-memory bounds the peak resident size of csef and tsef bakes",
+          "[cli][hardening][memory]") {
+  if (csef::test::kSanitized) return;  // ASan's shadow memory counts in ru_maxrss
+  const auto dir = csef::test::scratch_dir("hardening_memory");
+  SECTION("analytic CSEF, 4-DoF with gradients, 1.2 million nodes") {
+    const std::string config = csef::test::write_text(dir / "c.ini", R"([field]
+kind = csef
+model = upper_limb4
+[subject]
+name = t
+height = 1.75
+arm = right
+[task]
+name = t
+region = point
+q_opt = 0, 0, 0, pi/6
+weights = 1, 1, 1, 2
+[grid]
+points = 33, 33, 33, 33
+store_gradient = true
+)");
+    memory_check_bake(config, dir, "c.h5", {"c.h5"});
+  }
+  SECTION("assessor region (distance transform), both arms") {
+    const std::string config = csef::test::source_path("configs/s1_carrying.ini");
+    memory_check_bake(config, dir, "a.h5", {"a_right.h5", "a_left.h5"});
+  }
+  SECTION("TSEF of the 4-DoF arm with both OctoMap trees") {
+    const std::string config = csef::test::write_text(dir / "t.ini", R"([field]
+kind = tsef
+model = upper_limb4
+[subject]
+name = t
+height = 1.75
+arm = right
+[task]
+name = t
+region = point
+q_opt = 0, 0, 0, pi/6
+weights = 1, 1, 1, 2
+p0 = 0, 0, 0
+[grid]
+spacing = 0.03
+[output]
+octomap = true
+)");
+    memory_check_bake(config, dir, "t.h5", {"t.h5", "t.ot", "t.color.ot"});
+  }
+}

@@ -1,0 +1,188 @@
+// Every output of slice, plan and experiment goes through the staged, all-or-nothing writer
+// (path_output.hpp): a FIFO, device or directory as a target is refused by name before
+// anything is written, a failure leaves the old outputs as they were, and no hidden
+// temporary stays behind; inspect prints the file's schema version (docs/hardening.md).
+#include <sys/stat.h>
+#include <catch2/catch.hpp>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
+
+#include "cli_harness.hpp"
+
+using csef::test::csef_run;
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const char* const kOutputsConfig = R"([field]
+kind = csef
+model = planar2
+[subject]
+name = t
+[task]
+name = t
+region = ball
+q_opt = pi/4, -pi/3
+epsilon = 0.5
+weights = 1, 1
+[grid]
+points = 21, 21
+)";
+
+std::string outputs_read(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// No hidden staging, scratch or backup file is left in `dir`.
+void outputs_no_temporaries(const fs::path& dir) {
+  for (const auto& e : fs::directory_iterator(dir)) {
+    INFO(e.path());
+    CHECK(e.path().filename().string().find(".tmp.") == std::string::npos);
+  }
+}
+
+// Sets an environment variable for one scope (the figure scripts read CSEF_PYTHON).
+struct OutputsEnv {
+  std::string name;
+  OutputsEnv(std::string n, const std::string& value) : name(std::move(n)) {
+    ::setenv(name.c_str(), value.c_str(), 1);
+  }
+  ~OutputsEnv() { ::unsetenv(name.c_str()); }
+  OutputsEnv(const OutputsEnv&) = delete;
+  OutputsEnv& operator=(const OutputsEnv&) = delete;
+};
+
+}  // namespace
+
+TEST_CASE("slice refuses FIFO and directory targets and writes CSV and PNG all or nothing",
+          "[cli][hardening][outputs]") {
+  const auto dir = csef::test::scratch_dir("hardening_slice_outputs");
+  const std::string config = csef::test::write_text(dir / "c.ini", kOutputsConfig);
+  const std::string field = (dir / "f.h5").string();
+  REQUIRE(csef_run({"bake", config, "--out", field, "--quiet"}).code == 0);
+  const std::string fifo = (dir / "fifo.csv").string();
+  REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);
+  const std::string csv = (dir / "s.csv").string(), png = (dir / "s.png").string();
+
+  // A FIFO target (it used to block, or be replaced by a regular file).
+  auto r = csef_run({"slice", field, "--csv", fifo});
+  CHECK(r.code != 0);
+  CHECK(r.err ==
+        "csef slice: " + fifo + ": is a FIFO, not a regular file (refusing to replace it)\n");
+  CHECK(fs::is_fifo(fifo));
+  // A FIFO as the PNG: the CSV is not written either.
+  r = csef_run({"slice", field, "--csv", csv, "--png", fifo});
+  CHECK(r.code != 0);
+  CHECK(r.err.find("is a FIFO, not a regular file (refusing to replace it)") != std::string::npos);
+  CHECK_FALSE(fs::exists(csv));
+  // A directory, and a missing directory.
+  fs::create_directories(dir / "d.csv");
+  r = csef_run({"slice", field, "--csv", (dir / "d.csv").string()});
+  CHECK(r.code != 0);
+  CHECK(r.err == "csef slice: " + (dir / "d.csv").string() + ": is a directory\n");
+  r = csef_run({"slice", field, "--csv", (dir / "no" / "s.csv").string()});
+  CHECK(r.code != 0);
+  CHECK(r.err.find("does not exist") != std::string::npos);
+
+  // The figure fails (no usable python): the old CSV stays, no PNG, no scratch CSV.
+  csef::test::write_text(csv, "old");
+  {
+    const OutputsEnv python("CSEF_PYTHON", "/bin/false");
+    r = csef_run({"slice", field, "--csv", csv, "--png", png});
+    CHECK(r.code != 0);
+    CHECK(csef::test::line_count(r.err) == 1);
+    CHECK(outputs_read(csv) == "old");
+    CHECK_FALSE(fs::exists(png));
+    r = csef_run({"slice", field, "--png", png});  // the CSV is a scratch file
+    CHECK(r.code != 0);
+    CHECK_FALSE(fs::exists(png));
+  }
+  outputs_no_temporaries(dir);
+  // And a good run replaces the CSV.
+  r = csef_run({"slice", field, "--csv", csv});
+  INFO(r.err);
+  REQUIRE(r.code == 0);
+  CHECK(outputs_read(csv).rfind("q1,q2,value", 0) == 0);
+  outputs_no_temporaries(dir);
+}
+
+TEST_CASE("plan refuses a non-regular target before writing any of its files",
+          "[cli][hardening][outputs]") {
+  const auto dir = csef::test::scratch_dir("hardening_plan_outputs");
+  const std::string config = csef::test::source_path("configs/table1_2dof.ini");
+  const std::string prefix = (dir / "p").string();
+  REQUIRE(::mkfifo((prefix + ".h5").c_str(), 0600) == 0);
+  auto r = csef_run({"plan", config, "--case", "a", "--out", prefix, "--no-figure"});
+  CHECK(r.code != 0);
+  CHECK(r.err.find(prefix + ".h5: is a FIFO, not a regular file (refusing to replace it)") !=
+        std::string::npos);
+  CHECK(fs::is_fifo(prefix + ".h5"));
+  CHECK_FALSE(fs::exists(prefix + ".csv"));  // staged, never renamed into place
+  // The figure fails: neither the CSV nor the HDF5 file appears.
+  fs::remove(prefix + ".h5");
+  {
+    const OutputsEnv python("CSEF_PYTHON", "/bin/false");
+    r = csef_run({"plan", config, "--case", "a", "--out", prefix});
+    CHECK(r.code != 0);
+    CHECK_FALSE(fs::exists(prefix + ".csv"));
+    CHECK_FALSE(fs::exists(prefix + ".h5"));
+    CHECK_FALSE(fs::exists(prefix + ".png"));
+  }
+  outputs_no_temporaries(dir);
+  r = csef_run({"plan", config, "--case", "a", "--out", prefix, "--no-figure"});
+  INFO(r.err);
+  REQUIRE(r.code == 0);
+  CHECK(outputs_read(prefix + ".h5").compare(0, 8, "\x89HDF\r\n\x1a\n") == 0);
+  CHECK(fs::exists(prefix + ".csv"));
+  outputs_no_temporaries(dir);
+}
+
+TEST_CASE("experiment refuses a non-folder --out and writes its files all or nothing",
+          "[cli][hardening][outputs]") {
+  const auto dir = csef::test::scratch_dir("hardening_experiment_outputs");
+  const std::string config = csef::test::source_path("configs/table1_2dof.ini");
+  const std::string fifo = (dir / "fifo").string();
+  REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);
+  auto r = csef_run(
+      {"experiment", "table1", "--config", config, "--random", "0", "--out", fifo, "--no-figures"});
+  CHECK(r.code != 0);
+  CHECK(r.err.find(fifo + ": exists and is not a folder") != std::string::npos);
+  // One target inside the folder is a FIFO: nothing else is written, the FIFO stays.
+  const fs::path out = dir / "t1";
+  fs::create_directories(out);
+  REQUIRE(::mkfifo((out / "random.csv").c_str(), 0600) == 0);
+  r = csef_run({"experiment", "table1", "--config", config, "--random", "0", "--out", out.string(),
+                "--no-figures"});
+  CHECK(r.code != 0);
+  CHECK(r.err.find("random.csv: is a FIFO, not a regular file (refusing to replace it)") !=
+        std::string::npos);
+  CHECK(fs::is_fifo(out / "random.csv"));
+  CHECK_FALSE(fs::exists(out / "table1.md"));
+  outputs_no_temporaries(out);
+  // A new folder whose run fails is removed again.
+  {
+    const OutputsEnv python("CSEF_PYTHON", "/bin/false");
+    r = csef_run({"experiment", "table1", "--config", config, "--random", "0", "--out",
+                  (dir / "new").string()});
+    CHECK(r.code != 0);
+    CHECK_FALSE(fs::exists(dir / "new"));
+  }
+}
+
+TEST_CASE("inspect prints the file's schema version", "[cli][hardening]") {
+  const auto dir = csef::test::scratch_dir("hardening_inspect_version");
+  const std::string config = csef::test::write_text(dir / "c.ini", kOutputsConfig);
+  const std::string field = (dir / "f.h5").string();
+  REQUIRE(csef_run({"bake", config, "--out", field, "--quiet"}).code == 0);
+  // A version 1 file says v1: formats_tests, "a file without its definition checksum is
+  // refused; version 1 files are read" (file_sizes().schema_version, which inspect prints).
+  const auto r = csef_run({"inspect", field});
+  REQUIRE(r.code == 0);
+  CHECK(r.out.find("schema    csef-field v2\n") != std::string::npos);
+}
