@@ -71,7 +71,7 @@ endif()
 if(CSEF_BUILD_PYTHON)
   include(cmake/csef_python.cmake)  # turns CSEF_BUILD_PYTHON off when Python or pybind11 is missing
 endif()
-if(CSEF_BUILD_APPS OR CSEF_BUILD_PYTHON)
+if(CSEF_BUILD_APPS OR CSEF_BUILD_PYTHON OR (CSEF_BUILD_FUZZ AND CSEF_BUILD_BAKER AND CSEF_BUILD_FORMATS))
   find_package(Boost 1.74 REQUIRED COMPONENTS program_options)  # csef::config's INI parser
 endif()
 set(_parts runtime)
@@ -119,8 +119,8 @@ endif()
 if(CSEF_BUILD_PLANNER)
   add_subdirectory(planner)
 endif()
-# Bake configs (INI) for the tool and the Python module.
-if(CSEF_BUILD_APPS OR CSEF_BUILD_PYTHON)
+# Bake configs (INI) for the tool, the Python module and the config fuzz targets.
+if(CSEF_BUILD_APPS OR CSEF_BUILD_PYTHON OR (CSEF_BUILD_FUZZ AND CSEF_BUILD_BAKER AND CSEF_BUILD_FORMATS))
   add_subdirectory(config)
 endif()
 if(CSEF_BUILD_ROBOT)

@@ -2,11 +2,11 @@
 // limits, but bakes nothing).
 #include <cstdint>
 
-#include "csef/cli/bake_config.hpp"
+#include "csef/config/bake_config.hpp"
 #include "fuzz_input_file.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static const std::string path = csef::fuzz::input_path(".ini");
-  (void)csef::cli::load_bake_config(csef::fuzz::write_input(path, data, size));
+  (void)csef::config::load_bake_config(csef::fuzz::write_input(path, data, size));
   return 0;
 }

@@ -2,13 +2,13 @@
 #include <cstdint>
 #include <string_view>
 
-#include "csef/cli/parse.hpp"
+#include "csef/config/parse.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);
-  (void)csef::cli::parse_coordinate_list(text);
-  (void)csef::cli::parse_real_list(text);
-  (void)csef::cli::parse_integer_list(text, -1000, 1000);
-  (void)csef::cli::parse_bytes(text);
+  (void)csef::config::parse_coordinate_list(text);
+  (void)csef::config::parse_real_list(text);
+  (void)csef::config::parse_integer_list(text, -1000, 1000);
+  (void)csef::config::parse_bytes(text);
   return 0;
 }
