@@ -1,7 +1,8 @@
 // Every output of slice, plan and experiment goes through the staged, all-or-nothing writer
 // (path_output.hpp): a FIFO, device or directory as a target is refused by name before
 // anything is written, a failure leaves the old outputs as they were, and no hidden
-// temporary stays behind; inspect prints the file's schema version (docs/hardening.md).
+// temporary stays behind; inspect prints the file's schema version, and verify never passes
+// when its tolerance is not finite (docs/hardening.md).
 #include <sys/stat.h>
 #include <catch2/catch.hpp>
 
@@ -12,6 +13,7 @@
 #include <string>
 
 #include "cli_harness.hpp"
+#include "csef/formats/hdf5_io.hpp"
 
 using csef::test::csef_run;
 
@@ -185,4 +187,23 @@ TEST_CASE("inspect prints the file's schema version", "[cli][hardening]") {
   const auto r = csef_run({"inspect", field});
   REQUIRE(r.code == 0);
   CHECK(r.out.find("schema    csef-field v2\n") != std::string::npos);
+}
+
+TEST_CASE("verify never passes a file whose tolerance is not finite", "[cli][hardening]") {
+  const auto dir = csef::test::scratch_dir("hardening_verify_tolerance");
+  const std::string config = csef::test::write_text(dir / "c.ini", kOutputsConfig);
+  const std::string good = (dir / "good.h5").string();
+  REQUIRE(csef_run({"bake", config, "--out", good, "--quiet"}).code == 0);
+  auto file = csef::formats::read_field(good);
+  REQUIRE(file.ok());
+  // Weights of 1e300 are finite and > 0, but the weighted cell diagonal (the tolerance's
+  // scale) overflows to inf: a comparison against it would pass anything.
+  csef::formats::FieldFile f = file.value();
+  for (auto& a : f.attributes)
+    if (a.name == "weights") a.value = std::vector<double>{1e300, 1e300};
+  const std::string bad = (dir / "bad.h5").string();
+  REQUIRE(csef::formats::write_field(bad, f).ok());  // checksums right, meaning absurd
+  const auto r = csef_run({"verify", bad});
+  CHECK(r.code != 0);
+  CHECK(r.out.find("PASS") == std::string::npos);
 }

@@ -9,6 +9,7 @@
 #include <catch2/catch.hpp>
 
 #include <csignal>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <iterator>
@@ -303,6 +304,39 @@ TEST_CASE("a write that fails on a full disk returns its error and the process e
   REQUIRE(WIFEXITED(status));
   CHECK(WEXITSTATUS(status) == 0);
   CHECK(dir.entries().empty());
+}
+
+TEST_CASE("a write that runs out of memory returns its error and the process exits cleanly",
+          "[formats][integrity]") {
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+  return;  // the sanitizers reserve terabytes of address space: RLIMIT_AS cannot be used
+#else
+  TempDir dir;
+  const std::string path = dir.file("field.h5");
+  const pid_t pid = ::fork();
+  REQUIRE(pid >= 0);
+  if (pid == 0) {
+    const FieldFile f = test::make_field({120, 100, 50}, true, 0);  // 9.6 MB of layers
+    // Address space for 4 MiB more than now: the in-memory file (no compression) cannot grow.
+    unsigned long long pages = 0;
+    if (std::FILE* statm = std::fopen("/proc/self/statm", "r")) {
+      if (std::fscanf(statm, "%llu", &pages) != 1) pages = 0;
+      std::fclose(statm);
+    }
+    if (pages == 0) std::_Exit(2);
+    const rlim_t bytes =
+        static_cast<rlim_t>(pages) * static_cast<rlim_t>(::sysconf(_SC_PAGESIZE)) + (4u << 20);
+    const rlimit limit{bytes, bytes};
+    ::setrlimit(RLIMIT_AS, &limit);
+    const auto r = write_field(path, f, WriteOptions{0});
+    std::exit(r.ok() ? 1 : 0);  // exit(), so HDF5's shutdown runs after the failed write
+  }
+  int status = 0;
+  REQUIRE(::waitpid(pid, &status, 0) == pid);
+  REQUIRE(WIFEXITED(status));
+  CHECK(WEXITSTATUS(status) == 0);
+  CHECK(dir.entries().empty());
+#endif
 }
 
 TEST_CASE("temporaries of dead writers are removed by the next write; live ones stay",
