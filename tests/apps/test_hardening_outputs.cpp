@@ -6,6 +6,7 @@
 #include <sys/stat.h>
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -206,4 +207,69 @@ TEST_CASE("verify never passes a file whose tolerance is not finite", "[cli][har
   const auto r = csef_run({"verify", bad});
   CHECK(r.code != 0);
   CHECK(r.out.find("PASS") == std::string::npos);
+}
+
+TEST_CASE("TSEF flags and counts out of range and a non-finite q_opt are refused on load",
+          "[cli][hardening]") {
+  const auto dir = csef::test::scratch_dir("hardening_tsef_layers");
+  const std::string config = csef::test::write_text(dir / "t.ini", R"([field]
+kind = tsef
+model = planar2
+[subject]
+name = t
+[task]
+name = t
+region = ball
+q_opt = pi/4, -pi/3
+epsilon = 0.5
+weights = 1, 1
+p0 = 0, 0
+[grid]
+spacing = 0.1
+)");
+  const std::string good = (dir / "good.h5").string();
+  REQUIRE(csef_run({"bake", config, "--out", good, "--quiet"}).code == 0);
+  auto file = csef::formats::read_field(good);
+  REQUIRE(file.ok());
+  csef::formats::FieldFile f = file.value();
+  auto layer = [&](const char* name) -> std::vector<float>& {
+    for (auto& l : f.extra_layers)
+      if (l.name == name) return l.data;
+    FAIL("no layer " << name);
+    return f.value.data;
+  };
+  std::string expected;
+  SECTION("reachable 2") {
+    layer("reachable")[3] = 2.0f;
+    expected = "layer 'reachable' has 2 at index 3";
+  }
+  SECTION("branch_count 1.5") {
+    layer("branch_count")[5] = 1.5f;
+    expected = "layer 'branch_count' has 1.5 at index 5";
+  }
+  SECTION("branch_switch -1") {
+    layer("branch_switch")[0] = -1.0f;
+    expected = "layer 'branch_switch' has -1 at index 0";
+  }
+  SECTION("q_opt not finite") {
+    for (auto& a : f.attributes)
+      if (a.name == "q_opt") a.value = std::vector<double>{NAN, 0.0};
+    expected = "q_opt";
+  }
+  const std::string bad = (dir / "bad.h5").string();
+  if (expected == "q_opt") {
+    // Never written: validate_field refuses non-finite attribute numbers, and read_field
+    // runs the same validation on every file it reads.
+    CHECK_FALSE(csef::formats::write_field(bad, f).ok());
+    CHECK_FALSE(std::filesystem::exists(bad));
+    return;
+  }
+  REQUIRE(csef::formats::write_field(bad, f).ok());
+  for (const char* cmd : {"inspect", "query", "verify"}) {
+    INFO(cmd);
+    const auto r = csef_run({cmd, bad}, "0.5,0.5\n");
+    CHECK(r.code != 0);
+    CHECK(csef::test::line_count(r.err) == 1);
+    CHECK(r.err.find(expected) != std::string::npos);
+  }
 }
