@@ -65,7 +65,8 @@ void bind_bake(py::module_& m) {
         "(and a 3-D TSEF's OctoMap trees): out= the output file (default: the config's "
         "output.file; 'x.h5' becomes x_right.h5 / x_left.h5 for both arms), threads= the "
         "OpenMP threads (1..1024, default all cores), quiet= no progress bar, max_memory= "
-        "refuse larger outputs (bytes). The GIL is released while baking. Returns one dict "
+        "refuse a bake whose planned peak memory (the whole process, bytes) is larger. The GIL is "
+        "released while baking. Returns one dict "
         "per file written (path, kind, side, trees, nodes or voxels, threads, seconds). "
         "Raises csef.Error with the tool's one-line message; a failed bake writes nothing.");
 }
