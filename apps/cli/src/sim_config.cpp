@@ -115,7 +115,7 @@ Result<SimConfig> load_sim_config(const std::string& path) {
   if (values.count("simulation.scenario")) {
     c.scenario = std::string(trim(values.at("simulation.scenario")));
     if (c.scenario != "guidance" && c.scenario != "drilling")
-      return bad("simulation.scenario", "expected guidance or drilling");
+      return bad("simulation.scenario", "expected guidance, drilling or cocarrying");
   }
   if (values.count("human.model")) {
     const std::string model(trim(values.at("human.model")));
