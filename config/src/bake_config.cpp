@@ -9,6 +9,7 @@
 #include <boost/program_options.hpp>
 
 #include "csef/config/parse.hpp"
+#include "csef/config/program_options_error.hpp"
 #include "csef/config/text_file.hpp"
 
 namespace csef::config {
@@ -195,7 +196,7 @@ Result<baker::BakeJob> load_bake_config(const std::string& path) {
   } catch (const po::multiple_occurrences& e) {
     return make_error(path + ": key '" + e.get_option_name() + "' given more than once");
   } catch (const po::error& e) {
-    return make_error(path + ": " + e.what());
+    return make_error(path + ": " + program_options_message(e));
   }
   std::map<std::string, std::string> values;
   for (const auto& [k, v] : vm) values[k] = v.as<std::string>();

@@ -1,5 +1,7 @@
 #include "csef/config/text_file.hpp"
 
+#include "csef/config/program_options_error.hpp"
+
 #include <fstream>
 #include <iterator>
 #include <sstream>
@@ -47,7 +49,7 @@ Result<std::vector<std::pair<std::string, std::string>>> read_config_entries(
     for (const po::option& o : parsed.options)
       entries.emplace_back(o.string_key, o.value.empty() ? std::string() : o.value.front());
   } catch (const po::error& e) {
-    return make_error(path + ": " + e.what());
+    return make_error(path + ": " + program_options_message(e));
   }
   return entries;
 }

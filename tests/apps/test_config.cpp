@@ -1,10 +1,13 @@
 // Config errors are one line naming the file, the key and the value.
+#include <unistd.h>
 #include <catch2/catch.hpp>
 
 #include <numbers>
+#include <string>
 
 #include "cli_harness.hpp"
 #include "csef/cli/bake_config.hpp"
+#include "csef/config/text_file.hpp"
 
 using namespace csef;
 using csef::test::scratch_dir;
@@ -80,4 +83,30 @@ TEST_CASE("config: every bad input names the key and the value") {
 TEST_CASE("config: a missing file is one line") {
   auto c = cli::load_bake_config("/nonexistent/dir/c.ini");
   CHECK(c.error() == "/nonexistent/dir/c.ini: no such file");
+}
+
+// Boost.Program_options formats its messages by replacing placeholders such as %invalid_line%
+// until none is left, so a quoted text holding one made the tool hang (found by fuzz_config).
+// The alarm turns a regression into a failed case instead of a hung suite.
+TEST_CASE("config: text that looks like a message placeholder is quoted, not expanded") {
+  ::alarm(60);
+  CHECK(config_error("[field]\nkind = csef\n%invalid_line%\n") ==
+        "the options configuration file contains an invalid line '%25invalid_line%25'");
+  // Before, a "%prefix%" line was reported as the invalid line ''.
+  CHECK(config_error("%prefix%\n") ==
+        "the options configuration file contains an invalid line '%25prefix%25'");
+  CHECK(config_error(std::string(300, 'x') + "\n") ==
+        "the options configuration file contains an invalid line '" + std::string(64, 'x') +
+            "...'");
+  const auto dir = scratch_dir("config-placeholder");
+  const std::string path = write_text(dir / "entries.ini", "%canonical_option%\n");
+  const auto entries = config::read_config_entries(path);
+  REQUIRE(!entries.ok());
+  CHECK(entries.error() == path +
+                               ": the options configuration file contains an invalid line "
+                               "'%25canonical_option%25'");
+  const test::Run r = test::csef_run({"bake", "--%canonical_option%"});
+  CHECK(r.code != 0);
+  CHECK(r.err == "csef bake: unrecognised option '--%25canonical_option%25' (see csef bake --help)\n");
+  ::alarm(0);
 }

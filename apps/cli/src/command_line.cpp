@@ -1,5 +1,6 @@
 #include "command_line.hpp"
 
+#include "csef/config/program_options_error.hpp"
 #include "csef/formats/hdf5_io.hpp"
 #include "csef/metadata/file_check.hpp"
 
@@ -20,7 +21,8 @@ ParsedCommand parse_command(const std::string& name, const Args& args, po::optio
     }
     po::notify(p.vm);
   } catch (const po::error& e) {
-    err << "csef " << name << ": " << e.what() << " (see csef " << name << " --help)\n";
+    err << "csef " << name << ": " << config::program_options_message(e) << " (see csef " << name
+        << " --help)\n";
     return p;
   }
   p.ok = true;
