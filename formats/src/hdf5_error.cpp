@@ -4,6 +4,8 @@
 // `csef inspect` can act on.
 #include "hdf5_error.hpp"
 
+#include "csef/formats/hdf5_io.hpp"
+
 #include <hdf5.h>
 
 namespace csef::formats::detail {
@@ -57,3 +59,9 @@ Error hdf5_error(const std::string& what) {
 }
 
 }  // namespace csef::formats::detail
+
+namespace csef::formats {
+
+bool skip_hdf5_shutdown_at_exit() noexcept { return H5dont_atexit() >= 0; }
+
+}  // namespace csef::formats

@@ -1,8 +1,12 @@
 // The `csef` subcommands end to end: bake -> inspect -> query -> verify on the shipped
 // configs, and one clear line plus a non-zero exit for every kind of bad input.
+#include <sys/wait.h>
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <iterator>
 #include <sstream>
 
 #include "cli_harness.hpp"
@@ -143,4 +147,28 @@ TEST_CASE("version: csef --version prints the version of project()") {
   auto r = csef_run({"--version"});
   REQUIRE(r.code == 0);
   CHECK(r.out == std::string("csef ") + CSEF_PROJECT_VERSION + "\n");
+}
+
+// HDF5 1.10 loses part of a damaged object header it fails to load, and its own shutdown at
+// exit then printed "HDF5: infinite loop closing library" and a line of interface names after
+// csef's error. The tool skips that shutdown (formats::skip_hdf5_shutdown_at_exit). The file
+// is an input of the fuzz_hdf5 run that does this; only a separate process shows the exit.
+TEST_CASE("a damaged object header gives one line from inspect and verify, nothing at exit") {
+  const std::string exe = std::string(CSEF_BINARY_DIR) + "/apps/csef";
+  const std::string file = source_path("tests/apps/data/damaged_object_header.h5");
+  const auto dir = scratch_dir("damaged-header");
+  // Under LeakSanitizer the loss inside HDF5 is reported at exit; fuzz/lsan.supp names it.
+  const std::string env = "LSAN_OPTIONS=suppressions=" + source_path("fuzz/lsan.supp") + " ";
+  for (const std::string cmd : {"inspect", "verify"}) {
+    const std::string log = (dir / (cmd + ".err")).string();
+    const int status = std::system(
+        (env + exe + " " + cmd + " '" + file + "' > /dev/null 2> '" + log + "'").c_str());
+    REQUIRE(WIFEXITED(status));
+    CHECK(WEXITSTATUS(status) == cli::kExitBadInput);
+    std::ifstream in(log);
+    const std::string err((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    INFO(err);
+    CHECK(line_count(err) == 1);
+    CHECK(err.rfind("csef " + cmd + ": " + file + ": ", 0) == 0);
+  }
 }

@@ -61,4 +61,13 @@ Result<FileSizes> file_sizes(const std::string& path);
 /// != D, and whatever runtime::AnyGrid::create refuses (its message, unprefixed).
 Result<runtime::AnyGrid> to_runtime_grid(const FieldFile& field);
 
+/// Stops HDF5 from running its own shutdown (H5close) when the process exits. For a program
+/// that reads files it did not write, called first thing in main(), before any HDF5 use
+/// (returns false when it comes too late). HDF5 1.10 loses part of a damaged object header it
+/// failed to load, and its shutdown then loops over the lost memory and prints "HDF5:
+/// infinite loop closing library" and a line of interface names after csef's one-line error.
+/// csef closes every identifier it opens, so the shutdown has nothing left to flush; the
+/// operating system reclaims the rest. Not for a library: it changes the whole process.
+bool skip_hdf5_shutdown_at_exit() noexcept;
+
 }  // namespace csef::formats
