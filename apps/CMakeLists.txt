@@ -12,6 +12,7 @@ add_library(csef_cli STATIC
   cli/src/experiment_config.cpp
   cli/src/plan_session.cpp
   cli/src/path_output.cpp
+  cli/src/hdf5_image.cpp
   cli/src/figure_script.cpp
   cli/src/cmd_plan.cpp
   cli/src/cmd_experiment.cpp)
@@ -30,7 +31,8 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/configs/ DESTINATION ${CMAKE_INSTALL_DAT
 # simulate: the closed-loop simulation, when csef::sim is built.
 if(CSEF_BUILD_SIM)
   target_sources(csef_cli PRIVATE cli/src/sim_config.cpp cli/src/cmd_simulate.cpp
-                                 cli/src/cocarrying_config.cpp cli/src/cmd_simulate_cocarrying.cpp)
+                                 cli/src/cocarrying_config.cpp cli/src/cmd_simulate_cocarrying.cpp
+                                 cli/src/trial_log_file.cpp)
   target_link_libraries(csef_cli PUBLIC csef_sim)
   target_compile_definitions(csef_cli PUBLIC CSEF_HAVE_SIM=1)
 endif()

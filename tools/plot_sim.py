@@ -2,7 +2,9 @@
 """The figures of `csef simulate`, from its CSV files:
 sim_scores.png      RULA surrogate of the executed human posture over time, per trial;
 sim_rmse.png        RMSE between planned and executed human joints (mean +- sd per method);
-sim_hand_paths.png  3-D hand paths (robot base frame) of every trial and method.
+sim_hand_paths.png  3-D hand paths of every trial and method, in the frame the trial logs
+                    name in their "frame" attribute: the robot base frame for guidance and
+                    drilling, the world frame of the two Pandas for co-carrying.
 
 usage: plot_sim.py SUMMARY.csv SERIES.csv DIR"""
 import os

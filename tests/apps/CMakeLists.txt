@@ -8,11 +8,18 @@ target_include_directories(hardening_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/app
 # bakes run on lighter grids (cli_harness.hpp, light_config; docs/benchmarks.md, "CI time").
 set(_cli_tests cli_tests plan_cli_tests hardening_cli_tests)
 if(CSEF_BUILD_SIM)
-  csef_add_test(simulate_cli_tests SOURCES test_simulate_cli.cpp LIBS csef_cli)
+  csef_add_test(simulate_cli_tests SOURCES test_simulate_cli.cpp test_trial_log.cpp LIBS csef_cli)
+  # test_trial_log.cpp calls the log writer of apps/cli/src.
+  target_include_directories(simulate_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/apps/cli/src)
   list(APPEND _cli_tests simulate_cli_tests)
   csef_add_test(cocarrying_cli_tests SOURCES test_cocarrying_cli.cpp LIBS csef_cli)
   list(APPEND _cli_tests cocarrying_cli_tests)
 endif()
+# The tests that read the commands' HDF5 outputs back with raw HDF5 (hdf5_attribute.hpp).
+foreach(t IN LISTS _cli_tests)
+  target_include_directories(${t} SYSTEM PRIVATE ${HDF5_INCLUDE_DIRS})
+  target_link_libraries(${t} PRIVATE ${HDF5_HL_LIBRARIES} ${HDF5_C_LIBRARIES})
+endforeach()
 # (An if(), not $<BOOL:...>: the sanitizer list "address,undefined" holds a comma, which a
 # generator expression would take as a second argument.)
 if(CSEF_SANITIZE)

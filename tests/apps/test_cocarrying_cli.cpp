@@ -5,6 +5,7 @@
 
 #include "cli_harness.hpp"
 #include "csef/cli/cocarrying_config.hpp"
+#include "hdf5_attribute.hpp"
 
 using namespace csef;
 
@@ -28,6 +29,11 @@ TEST_CASE("csef simulate runs a one-trial co-carrying scenario", "[sim][cli][coc
   REQUIRE(r.code == 0);
   CHECK(std::filesystem::exists(dir / "out/trials/S1_A_a_csef.h5"));
   CHECK(std::filesystem::exists(dir / "out/trials/S1_A_a_ptp.h5"));
+  // Two Pandas: both arms' logs are in the world frame.
+  const std::string log = (dir / "out/trials/S1_A_a_csef.h5").string();
+  CHECK(test::hdf5_string_attribute(log, "left", "frame") == "world");
+  CHECK(test::hdf5_string_attribute(log, "right", "frame") == "world");
+  CHECK(test::hdf5_string_attribute(log, "/", "frame") == "<missing>");
   std::ifstream csv(dir / "out/summary.csv");
   std::stringstream text;
   text << csv.rdbuf();

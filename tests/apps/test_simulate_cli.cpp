@@ -4,6 +4,7 @@
 
 #include "cli_harness.hpp"
 #include "csef/cli/sim_config.hpp"
+#include "hdf5_attribute.hpp"
 
 using namespace csef;
 
@@ -26,6 +27,10 @@ TEST_CASE("csef simulate runs a one-trial guidance scenario", "[sim][cli]") {
   REQUIRE(r.code == 0);
   CHECK(std::filesystem::exists(dir / "out/trials/S1_a_csef.h5"));
   CHECK(std::filesystem::exists(dir / "out/trials/S1_a_ptp.h5"));
+  // One Panda: its base frame is the log's frame.
+  const std::string log = (dir / "out/trials/S1_a_csef.h5").string();
+  CHECK(test::hdf5_string_attribute(log, "/", "frame") == "robot base");
+  CHECK(test::hdf5_string_attribute(log, "/", "method") == "csef");
   std::ifstream csv(dir / "out/summary.csv");
   std::stringstream text;
   text << csv.rdbuf();

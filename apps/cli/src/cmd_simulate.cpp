@@ -25,68 +25,28 @@
 #include "csef/formats/hdf5_io.hpp"
 #include "csef/metadata/job_files.hpp"
 #include "csef/sim/trial.hpp"
+#include "hdf5_image.hpp"
 #include "number_text.hpp"
+#include "trial_log_file.hpp"
 
 namespace csef::cli {
 namespace po = boost::program_options;
 
 namespace {
 
-// One trial's log as HDF5 (written to a temporary name, renamed when complete).
+// One trial's log as HDF5 (built in memory, then staged and renamed into place).
 Result<void> write_log(const std::string& path, const sim::TrialResult& r) {
-  const std::string temp = path + ".part";
-  H5E_auto2_t old_func = nullptr;
-  void* old_data = nullptr;
-  H5Eget_auto2(H5E_DEFAULT, &old_func, &old_data);
-  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-  const hid_t f = H5Fcreate(temp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-  bool ok = f >= 0;
-  const sim::TrialLog& log = r.log;
-  const hsize_t n = log.ticks();
-  auto dataset = [&](const char* name, const auto& rows, int cols, const char* units,
-                     const char* what) {
-    if (!ok) return;
-    std::vector<double> data(n * static_cast<hsize_t>(cols));
-    for (hsize_t k = 0; k < n; ++k) {
-      if constexpr (std::is_same_v<std::decay_t<decltype(rows[0])>, double>) {
-        data[k] = rows[k];
-      } else {
-        for (int j = 0; j < cols; ++j) data[k * static_cast<hsize_t>(cols) + j] = rows[k](j);
-      }
-    }
-    const hsize_t dims[2] = {n, static_cast<hsize_t>(cols)};
-    ok = H5LTmake_dataset_double(f, name, cols == 1 ? 1 : 2, dims, data.data()) >= 0 &&
-         H5LTset_attribute_string(f, name, "units", units) >= 0 &&
-         H5LTset_attribute_string(f, name, "long_name", what) >= 0;
-  };
-  dataset("time", log.time, 1, "s", "control tick time");
-  dataset("robot_q", log.q, 7, "rad", "Panda joint positions");
-  dataset("robot_dq", log.dq, 7, "rad/s", "Panda joint velocities");
-  dataset("robot_tau", log.tau, 7, "Nm", "commanded torques without gravity");
-  dataset("reference", log.reference, 3, "m", "end-effector target position, robot base frame");
-  dataset("ee", log.ee, 3, "m", "end-effector position, robot base frame");
-  dataset("hand", log.hand, 3, "m", "human hand position, robot base frame");
-  dataset("human_q", log.q_human, 4, "rad", "executed human joints");
-  dataset("human_q_planned", log.q_planned, 4, "rad", "planned human joints");
-  dataset("rula", log.rula, 1, "1", "RULA grand score of the executed posture");
-  dataset("rula_surrogate", log.surrogate, 1, "1", "continuous RULA surrogate");
-  dataset("f_e", log.f_e, 1, "rad", "baked CSEF at the executed posture (weighted rad)");
-  dataset("interaction_force", log.force, 3, "N", "grasp force on the robot handle");
   const sim::TrialSummary& s = r.summary;
-  if (ok)
-    ok = H5LTset_attribute_string(f, "/", "trial", s.name.c_str()) >= 0 &&
-         H5LTset_attribute_string(f, "/", "method", sim::to_string(s.method)) >= 0 &&
-         H5LTset_attribute_string(f, "/", "plan_status", s.plan_status.c_str()) >= 0;
-  if (f >= 0) ok = H5Fclose(f) >= 0 && ok;
-  H5Eset_auto2(H5E_DEFAULT, old_func, old_data);
-  std::error_code ec;
-  if (!ok) {
-    std::filesystem::remove(temp, ec);
-    return make_error(path + ": cannot write HDF5");
-  }
-  std::filesystem::rename(temp, path, ec);
-  if (ec) return make_error(path + ": cannot rename the finished log");
-  return {};
+  Result<std::string> image = build_hdf5_image(
+      [&](hid_t f) {
+        return write_trial_log(f, r.log, LogFrame::RobotBase) &&
+               H5LTset_attribute_string(f, "/", "trial", s.name.c_str()) >= 0 &&
+               H5LTset_attribute_string(f, "/", "method", sim::to_string(s.method)) >= 0 &&
+               H5LTset_attribute_string(f, "/", "plan_status", s.plan_status.c_str()) >= 0;
+      },
+      path);
+  if (!image) return make_error(image.error());
+  return write_text_file(path, *image);
 }
 
 struct Stat {

@@ -24,6 +24,8 @@
 #include "csef/fields/rula_optimum.hpp"
 #include "csef/formats/hdf5_io.hpp"
 #include "csef/metadata/job_files.hpp"
+#include "hdf5_image.hpp"
+#include "trial_log_file.hpp"
 
 namespace csef::cli {
 
@@ -64,81 +66,36 @@ struct CoStat {
   std::string pm(int p = 3) const { return co_num(mean(), p) + " +- " + co_num(sd(), p); }
 };
 
-// One arm's log as datasets of an open HDF5 group.
-bool write_arm(hid_t g, const sim::TrialLog& log) {
-  bool ok = g >= 0;
-  const hsize_t n = log.ticks();
-  auto dataset = [&](const char* name, const auto& rows, int cols, const char* units,
-                     const char* what) {
-    if (!ok) return;
-    std::vector<double> data(n * static_cast<hsize_t>(cols));
-    for (hsize_t k = 0; k < n; ++k) {
-      if constexpr (std::is_same_v<std::decay_t<decltype(rows[0])>, double>) {
-        data[k] = rows[k];
-      } else {
-        for (int j = 0; j < cols; ++j) data[k * static_cast<hsize_t>(cols) + j] = rows[k](j);
-      }
-    }
-    const hsize_t dims[2] = {n, static_cast<hsize_t>(cols)};
-    ok = H5LTmake_dataset_double(g, name, cols == 1 ? 1 : 2, dims, data.data()) >= 0 &&
-         H5LTset_attribute_string(g, name, "units", units) >= 0 &&
-         H5LTset_attribute_string(g, name, "long_name", what) >= 0;
-  };
-  dataset("time", log.time, 1, "s", "control tick time");
-  dataset("robot_q", log.q, 7, "rad", "Panda joint positions (the arm paired with this hand)");
-  dataset("robot_dq", log.dq, 7, "rad/s", "Panda joint velocities");
-  dataset("robot_tau", log.tau, 7, "Nm", "commanded torques without gravity");
-  dataset("reference", log.reference, 3, "m", "end-effector target position, world frame");
-  dataset("ee", log.ee, 3, "m", "end-effector position, world frame");
-  dataset("hand", log.hand, 3, "m", "human hand position, world frame");
-  dataset("human_q", log.q_human, 4, "rad", "executed human joints");
-  dataset("human_q_planned", log.q_planned, 4, "rad", "planned human joints");
-  dataset("rula", log.rula, 1, "1", "RULA grand score of the executed posture");
-  dataset("rula_surrogate", log.surrogate, 1, "1", "continuous RULA surrogate");
-  dataset("f_e", log.f_e, 1, "rad", "baked CSEF at the executed posture (weighted rad)");
-  dataset("interaction_force", log.force, 3, "N", "grasp force on the robot handle, world frame");
-  return ok;
-}
-
+// One trial's logs, an arm per group, as HDF5 (built in memory, then staged and renamed
+// into place).
 Result<void> write_cocarrying_log(const std::string& path, const sim::CocarryingResult& r,
                                   const std::string& trial, const char* method) {
-  const std::string temp = path + ".part";
-  H5E_auto2_t old_func = nullptr;
-  void* old_data = nullptr;
-  H5Eget_auto2(H5E_DEFAULT, &old_func, &old_data);
-  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-  const hid_t f = H5Fcreate(temp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-  bool ok = f >= 0;
-  for (int i = 0; i < 2 && ok; ++i) {
-    const hid_t g = H5Gcreate2(f, i == 0 ? "left" : "right", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-    ok = write_arm(g, r.arm[static_cast<std::size_t>(i)].log);
-    if (g >= 0) ok = H5Gclose(g) >= 0 && ok;
-  }
-  if (ok) {
-    const hsize_t n = r.hand_distance.size();
-    std::vector<double> force(3 * n);
-    for (hsize_t k = 0; k < n; ++k)
-      for (int j = 0; j < 3; ++j) force[3 * k + static_cast<hsize_t>(j)] = r.object_force[k](j);
-    const hsize_t dims[2] = {n, 3};
-    ok = H5LTmake_dataset_double(f, "hand_distance", 1, dims, r.hand_distance.data()) >= 0 &&
-         H5LTset_attribute_string(f, "hand_distance", "units", "m") >= 0 &&
-         H5LTmake_dataset_double(f, "object_force", 2, dims, force.data()) >= 0 &&
-         H5LTset_attribute_string(f, "object_force", "units", "N") >= 0 &&
-         H5LTset_attribute_string(f, "/", "trial", trial.c_str()) >= 0 &&
-         H5LTset_attribute_string(f, "/", "method", method) >= 0 &&
-         H5LTset_attribute_string(f, "/", "plan_status", r.plan_status.c_str()) >= 0 &&
-         H5LTset_attribute_double(f, "/", "d_task_m", &r.d_task, 1) >= 0;
-  }
-  if (f >= 0) ok = H5Fclose(f) >= 0 && ok;
-  H5Eset_auto2(H5E_DEFAULT, old_func, old_data);
-  std::error_code ec;
-  if (!ok) {
-    std::filesystem::remove(temp, ec);
-    return make_error(path + ": cannot write HDF5");
-  }
-  std::filesystem::rename(temp, path, ec);
-  if (ec) return make_error(path + ": cannot rename the finished log");
-  return {};
+  const hsize_t n = r.hand_distance.size();
+  std::vector<double> force(3 * n);
+  for (hsize_t k = 0; k < n; ++k)
+    for (int j = 0; j < 3; ++j) force[3 * k + static_cast<hsize_t>(j)] = r.object_force[k](j);
+  Result<std::string> image = build_hdf5_image(
+      [&](hid_t f) {
+        bool ok = true;
+        for (int i = 0; i < 2 && ok; ++i) {
+          const hid_t g =
+              H5Gcreate2(f, i == 0 ? "left" : "right", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+          ok = write_trial_log(g, r.arm[static_cast<std::size_t>(i)].log, LogFrame::World);
+          if (g >= 0) ok = H5Gclose(g) >= 0 && ok;
+        }
+        return ok &&
+               write_double_dataset(f, "hand_distance", r.hand_distance.data(), n, 1, "m",
+                                    "executed distance between the hands") &&
+               write_double_dataset(f, "object_force", force.data(), n, 3, "N",
+                                    "object spring force on the left end effector, world frame") &&
+               H5LTset_attribute_string(f, "/", "trial", trial.c_str()) >= 0 &&
+               H5LTset_attribute_string(f, "/", "method", method) >= 0 &&
+               H5LTset_attribute_string(f, "/", "plan_status", r.plan_status.c_str()) >= 0 &&
+               H5LTset_attribute_double(f, "/", "d_task_m", &r.d_task, 1) >= 0;
+      },
+      path);
+  if (!image) return make_error(image.error());
+  return write_text_file(path, *image);
 }
 
 // One subject's TSEF solvers (the planner's target postures; no bake needed) and, later,

@@ -1,0 +1,29 @@
+// An HDF5 file built in memory (the core driver without a backing store) and returned as
+// bytes, for the commands to write through their staged, atomic outputs (path_output.hpp):
+// HDF5 itself never meets an I/O error (a full disk), which its shutdown does not survive,
+// and a half-built file never reaches the disk.
+#pragma once
+
+#include <functional>
+#include <string>
+
+#include <hdf5.h>
+
+#include "csef/runtime/result.hpp"
+
+namespace csef::cli {
+
+/// Creates an empty in-memory file, lets `fill` write into it (true when all it wrote
+/// succeeded) and returns the finished file's bytes. HDF5 prints nothing meanwhile. Errors
+/// (one line, naming `what`): the file cannot be created, `fill` failed, the image cannot
+/// be taken.
+Result<std::string> build_hdf5_image(const std::function<bool(hid_t file)>& fill,
+                                     const std::string& what);
+
+/// A dataset of doubles under `loc` (a file or group): `rows` x `cols` row-major values
+/// (one-dimensional when cols == 1) with the string attributes "units" and "long_name".
+/// False when HDF5 refuses any of it.
+bool write_double_dataset(hid_t loc, const char* name, const double* data, hsize_t rows,
+                          hsize_t cols, const char* units, const char* long_name);
+
+}  // namespace csef::cli
