@@ -30,7 +30,8 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/tools/ DESTINATION ${CMAKE_INSTALL_DATAD
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/configs/ DESTINATION ${CMAKE_INSTALL_DATADIR}/csef/configs)
 # simulate: the closed-loop simulation, when csef::sim is built.
 if(CSEF_BUILD_SIM)
-  target_sources(csef_cli PRIVATE cli/src/sim_config.cpp cli/src/cmd_simulate.cpp
+  target_sources(csef_cli PRIVATE cli/src/sim_config_values.cpp cli/src/sim_config.cpp
+                                 cli/src/cmd_simulate.cpp
                                  cli/src/cocarrying_config.cpp cli/src/cmd_simulate_cocarrying.cpp
                                  cli/src/trial_log_file.cpp)
   target_link_libraries(csef_cli PUBLIC csef_sim)

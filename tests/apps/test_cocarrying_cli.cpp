@@ -5,6 +5,7 @@
 
 #include "cli_harness.hpp"
 #include "csef/cli/cocarrying_config.hpp"
+#include "csef/cli/sim_config.hpp"
 #include "hdf5_attribute.hpp"
 
 using namespace csef;
@@ -90,4 +91,59 @@ TEST_CASE("Bad co-carrying configs: one line, exit 2, nothing written", "[sim][c
   CHECK(test::line_count(r.err) == 1);
   CHECK(r.err.find("co-carrying needs arm = both") != std::string::npos);
   CHECK_FALSE(std::filesystem::exists(dir / "o2"));
+}
+
+TEST_CASE("The shared simulation keys read alike in both scenarios", "[sim][cli][cocarrying]") {
+  const auto dir = test::scratch_dir("cocarry_shared_keys");
+  const std::string guidance_head = "[simulation]\nscenario = guidance\n[subject.S1]\nfield = " +
+                                    test::source_path("configs/s1_guidance.ini") +
+                                    "\n[start.a]\nq = 0.4, 0.6, 0.2, -0.2\n";
+  const std::string cocarrying_head =
+      "[simulation]\nscenario = cocarrying\n[subject.S1]\nfield = " +
+      test::source_path("configs/s1_carrying.ini") +
+      "\n[object.A]\nwidth = 0.4\n[start.a]\ncenter = 0.35, 0, "
+      "-0.25\n";
+  // One bad value per shared key: the same line names the same fault in either config.
+  const char* const bad_lines[] = {"[simulation]\ngrid_points = 4\n",
+                                   "[simulation]\ngrid_points = 7.5\n",
+                                   "[simulation]\nstart_delay = -1\n",
+                                   "[simulation]\nhold_time = x\n",
+                                   "[human]\nstiffness = -2\n",
+                                   "[human]\ndamping = -1\n",
+                                   "[human]\nintent_time_constant = -1\n",
+                                   "[grasp]\nstiffness = -1\n",
+                                   "[grasp]\ndamping = -1\n",
+                                   "[robot]\ntranslational_stiffness = 0\n",
+                                   "[robot]\nrotational_stiffness = 0\n",
+                                   "[robot]\nfilter = 2\n",
+                                   "[robot]\nfilter = 0\n",
+                                   "[robot]\nseed = 1, 2\n",
+                                   "[plant]\nsubsteps = 0\n",
+                                   "[plant]\nfriction = maybe\n",
+                                   "[ptp]\nmax_hand_speed = 0\n",
+                                   "[csef]\nstep = 0\n",
+                                   "[csef]\nmax_joint_speed = -1\n"};
+  for (const char* line : bad_lines) {
+    const std::string g = test::write_text(dir / "g.ini", guidance_head + line);
+    const std::string c = test::write_text(dir / "c.ini", cocarrying_head + line);
+    auto guidance = cli::load_sim_config(g);
+    auto cocarrying = cli::load_cocarrying_config(c);
+    INFO(line);
+    REQUIRE_FALSE(guidance.ok());
+    REQUIRE_FALSE(cocarrying.ok());
+    CHECK(guidance.error().substr(g.size()) == cocarrying.error().substr(c.size()));
+  }
+  // ... and a good value is taken by both.
+  const std::string good = "[human]\nstiffness = 7\n[plant]\nsubsteps = 3\nfriction = false\n";
+  auto guidance = cli::load_sim_config(test::write_text(dir / "g.ini", guidance_head + good));
+  auto cocarrying =
+      cli::load_cocarrying_config(test::write_text(dir / "c.ini", cocarrying_head + good));
+  REQUIRE(guidance.ok());
+  REQUIRE(cocarrying.ok());
+  CHECK(guidance->base.human.stiffness == 7.0);
+  CHECK(cocarrying->base.human.stiffness == 7.0);
+  CHECK(guidance->base.plant.substeps == 3);
+  CHECK(cocarrying->base.plant.plant.substeps == 3);
+  CHECK_FALSE(guidance->base.plant.friction);
+  CHECK_FALSE(cocarrying->base.plant.plant.friction);
 }

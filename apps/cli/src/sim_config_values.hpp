@@ -1,0 +1,100 @@
+// What the simulation configs (sim_config.cpp, cocarrying_config.cpp) read alike: the
+// config's entries by key (each key once and known, named sections [kind.NAME] checked
+// against their keys), typed reads whose errors are one line naming the file, key and value,
+// and the keys every scenario shares with one meaning (docs/configs.md, "Simulation configs").
+#pragma once
+
+#include <map>
+#include <optional>
+#include <set>
+#include <string>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+#include "csef/cli/parse.hpp"
+#include "csef/sim/trial.hpp"
+
+namespace csef::cli {
+
+/// Per section kind of named sections ("subject" for [subject.NAME]): its keys, and the
+/// message listing them ("a subject has field, body_mass, ...").
+using SectionKeys = std::map<std::string, std::pair<std::set<std::string>, std::string>>;
+
+class SimConfigValues {
+ public:
+  /// Reads the config at `path` (csef/config/text_file.hpp: a regular file of bounded size).
+  /// Every key once; `kind.NAME.key` for a kind of `sections` one of that kind's keys; every
+  /// other key one of `keys` or of shared_sim_keys(). Errors name the file and the key.
+  static Result<SimConfigValues> read(const std::string& path, const std::set<std::string>& keys,
+                                      const SectionKeys& sections);
+
+  const std::string& path() const noexcept { return path_; }
+  bool has(const std::string& key) const { return values_.count(key) != 0; }
+  /// The value of a key that has() (as written).
+  const std::string& value(const std::string& key) const { return values_.at(key); }
+  /// The NAMEs of the [kind.NAME] sections, in the order they first appear.
+  std::vector<std::string> names(const std::string& kind) const;
+
+  /// "<path>: <key> = '<value>': <why>" for a key that has().
+  Error bad(const std::string& key, const std::string& why) const;
+  /// The key, when given, as a number > lo (`open`) or >= lo, and <= hi, into `out`.
+  std::optional<Error> real(const std::string& key, double& out, double lo, bool open,
+                            double hi = kNoBound) const;
+  /// The key, when given, as an integer in [lo, hi], into `out`.
+  template <class Int>
+  std::optional<Error> integer(const std::string& key, Int& out, long long lo, long long hi) const {
+    if (!has(key)) return std::nullopt;
+    Result<long long> v = parse_integer(value(key), lo, hi);
+    if (!v) return bad(key, v.error());
+    out = static_cast<Int>(*v);
+    return std::nullopt;
+  }
+  /// The key, when given, as exactly out.size() comma-separated numbers, into the Eigen
+  /// vector `out`.
+  template <class Vector>
+  std::optional<Error> vec(const std::string& key, Vector& out) const {
+    if (!has(key)) return std::nullopt;
+    Result<std::vector<double>> v = parse_real_list(value(key));
+    if (!v) return bad(key, v.error());
+    if (static_cast<long>(v->size()) != out.size())
+      return bad(key, "needs " + std::to_string(out.size()) + " comma-separated numbers");
+    for (long i = 0; i < out.size(); ++i) out(i) = (*v)[static_cast<std::size_t>(i)];
+    return std::nullopt;
+  }
+  /// The key, when given, as true/false (parse_bool), into `out`.
+  std::optional<Error> boolean(const std::string& key, bool& out) const;
+
+  static constexpr double kNoBound = 1e300;
+
+ private:
+  std::string path_;
+  std::map<std::string, std::string> values_;
+  std::vector<std::pair<std::string, std::string>> named_;  // (kind, NAME) in order
+};
+
+/// The keys every scenario reads with one meaning: simulation.scenario, grid_points,
+/// start_delay, hold_time; [human] stiffness, damping, intent_time_constant; [grasp];
+/// [robot] translational_stiffness, rotational_stiffness, filter, seed; [plant];
+/// ptp.max_hand_speed; csef.step, max_joint_speed.
+const std::set<std::string>& shared_sim_keys();
+
+/// Where the shared keys go: each scenario's options hold the same option structs.
+struct SharedSimOptions {
+  int& grid_points;                    ///< 0: the bake config's
+  double& start_delay;                 ///< s
+  double& hold_time;                   ///< s
+  sim::HumanArmOptions& human;         ///< stiffness (Nm/rad), damping (Nm s/rad)
+  sim::PlantOptions& plant;            ///< intent, grasp, substeps, friction
+  robot::ImpedanceOptions& impedance;  ///< stiffness (N/m, Nm/rad), filter
+  sim::Vector7& robot_seed;            ///< rad
+  planner::PtpOptions& ptp;            ///< max hand speed (m/s)
+  double& csef_step;                   ///< rad
+  double& csef_max_joint_speed;        ///< rad/s
+};
+
+/// Reads the shared keys that are given into `to` (the others keep their values).
+std::optional<Error> read_shared_sim_keys(const SimConfigValues& values,
+                                          const SharedSimOptions& to);
+
+}  // namespace csef::cli
