@@ -3,32 +3,16 @@
 #include <sys/stat.h>
 #include <catch2/catch.hpp>
 
-#include <fstream>
-#include <iterator>
 #include <string>
 
 #include "cli_harness.hpp"
 #include "csef/formats/hdf5_io.hpp"
 #include "csef/metadata/product_files.hpp"
+#include "hardening_test_util.hpp"
 
 using csef::test::csef_run;
 
 namespace {
-
-const char* const kConfig = R"([field]
-kind = csef
-model = planar2
-[subject]
-name = t
-[task]
-name = t
-region = ball
-q_opt = pi/4, -pi/3
-epsilon = 0.5
-weights = 1, 1
-[grid]
-points = 21, 21
-)";
 
 void set_attr(csef::formats::FieldFile& f, const std::string& name,
               csef::formats::AttributeValue v) {
@@ -41,7 +25,8 @@ void set_attr(csef::formats::FieldFile& f, const std::string& name,
 TEST_CASE("every reading command refuses a file whose metadata makes no sense",
           "[cli][hardening]") {
   const auto dir = csef::test::scratch_dir("hardening_metadata");
-  const std::string config = csef::test::write_text(dir / "c.ini", kConfig);
+  const std::string config =
+      csef::test::write_text(dir / "c.ini", csef::test::kHardeningPlanarConfig);
   const std::string good = (dir / "good.h5").string();
   REQUIRE(csef_run({"bake", config, "--out", good}).code == 0);
   auto file = csef::formats::read_field(good);
@@ -80,23 +65,8 @@ TEST_CASE("every reading command refuses a file whose metadata makes no sense",
 TEST_CASE("csef inspect reads both OctoMap trees of a TSEF and checks their checksums",
           "[cli][hardening][octomap]") {
   const auto dir = csef::test::scratch_dir("hardening_octomap");
-  const std::string config = csef::test::write_text(dir / "t.ini", R"([field]
-kind = tsef
-model = upper_limb4
-[subject]
-name = t
-height = 1.75
-[task]
-name = t
-region = point
-q_opt = 0, 0, 0, pi/6
-weights = 1, 1, 1, 2
-p0 = 0, 0, 0
-[grid]
-spacing = 0.1
-[output]
-octomap = true
-)");
+  const std::string config =
+      csef::test::write_text(dir / "t.ini", csef::test::hardening_tsef4_config("0.1"));
   const std::string out = (dir / "t.h5").string();
   const auto bake = csef_run({"bake", config, "--out", out, "--quiet"});
   INFO(bake.err);
@@ -148,9 +118,9 @@ TEST_CASE("configs that are not regular files, too big or with huge lines get on
           "csef bake: " + path + " line 2: 100007 characters; config lines are at most 4096\n");
   }
   SECTION("a long bad value is not echoed whole") {
-    const std::string path =
-        csef::test::write_text(dir / "c.ini", std::string(kConfig) + "[assessor]\n" +
-                                                  "wrist = " + std::string(3000, '7') + "\n");
+    const std::string path = csef::test::write_text(
+        dir / "c.ini", std::string(csef::test::kHardeningPlanarConfig) + "[assessor]\n" +
+                           "wrist = " + std::string(3000, '7') + "\n");
     const auto r = csef_run({"bake", path, "--out", out});
     CHECK(r.code != 0);
     CHECK(r.err.size() < 400);
@@ -170,7 +140,8 @@ TEST_CASE("configs that are not regular files, too big or with huge lines get on
 TEST_CASE("bake refuses a FIFO or device --out and query refuses --points DIR",
           "[cli][hardening]") {
   const auto dir = csef::test::scratch_dir("hardening_outputs");
-  const std::string config = csef::test::write_text(dir / "c.ini", kConfig);
+  const std::string config =
+      csef::test::write_text(dir / "c.ini", csef::test::kHardeningPlanarConfig);
   const std::string fifo = (dir / "out.h5").string();
   REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);
   auto r = csef_run({"bake", config, "--out", fifo, "--quiet"});
@@ -197,7 +168,7 @@ TEST_CASE("config keys that do nothing, absurd magnitudes and overflowing counts
     CHECK(csef::test::line_count(r.err) == 1);
     return r.err.substr(r.err.find(": ", r.err.find(".ini")) + 2);
   };
-  const std::string planar = kConfig;
+  const std::string planar = csef::test::kHardeningPlanarConfig;
   CHECK(bake(planar + "[subject]\nheight = 1.8\n")
             .find("subject.height = '1.8': only used with a "
                   "model sized by the subject") == 0);
@@ -235,10 +206,7 @@ TEST_CASE("a multi-file product is renamed into place all together or not at all
   const std::string a = (dir / "p.h5").string(), b = (dir / "p.ot").string();
   csef::test::write_text(a, "old a");
   csef::test::write_text(b, "old b");
-  auto slurp = [](const std::string& p) {
-    std::ifstream in(p);
-    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  };
+  auto slurp = [](const std::string& p) { return csef::test::hardening_read(p); };
   SECTION("the second rename fails: the first target gets its old file back") {
     csef::metadata::ProductFiles files;
     const auto sa = files.stage(a), sb = files.stage(b);
@@ -282,31 +250,15 @@ TEST_CASE("a multi-file product is renamed into place all together or not at all
 TEST_CASE("a TSEF bake whose tree cannot be written leaves the old product whole",
           "[cli][hardening][product]") {
   const auto dir = csef::test::scratch_dir("hardening_tsef_product");
-  const std::string config = csef::test::write_text(dir / "t.ini", R"([field]
-kind = tsef
-model = upper_limb4
-[subject]
-name = t
-height = 1.75
-[task]
-name = t
-region = point
-q_opt = 0, 0, 0, pi/6
-weights = 1, 1, 1, 2
-[grid]
-spacing = 0.1
-[output]
-octomap = true
-)");
+  const std::string config =
+      csef::test::write_text(dir / "t.ini", csef::test::hardening_tsef4_config("0.1"));
   const std::string h5 = (dir / "t.h5").string();
   csef::test::write_text(h5, "old");
   std::filesystem::create_directories(dir / "t.color.ot");  // the last file cannot be written
   const auto r = csef_run({"bake", config, "--out", h5, "--quiet"});
   CHECK(r.code != 0);
   CHECK(r.err == "csef bake: " + (dir / "t.color.ot").string() + ": is a directory\n");
-  std::ifstream in(h5);
-  CHECK(std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()) == "old");
+  CHECK(csef::test::hardening_read(h5) == "old");
   CHECK_FALSE(std::filesystem::exists(dir / "t.ot"));
-  for (const auto& e : std::filesystem::directory_iterator(dir))
-    CHECK(e.path().filename().string().find(".tmp.") == std::string::npos);
+  csef::test::hardening_no_temporaries(dir);
 }

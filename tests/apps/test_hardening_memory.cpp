@@ -5,65 +5,27 @@
 // limit below the plan is refused before anything is written (docs/hardening.md, "Memory").
 // A resource bound, not a timing. Skipped under the sanitizers (their shadow memory is not
 // the tool's).
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/resource.h>
 #include <sys/wait.h>
 #include <catch2/catch.hpp>
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <string>
 #include <vector>
 
 #include "cli_harness.hpp"
-
-extern char** environ;
+#include "hardening_test_util.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-struct MemoryChild {
-  int status = -1;
-  long max_rss_kib = 0;  // ru_maxrss: KiB on Linux
-};
-
-// Runs build/apps/csef with `args`, stdout and stderr to `log`.
-MemoryChild memory_run(const std::vector<std::string>& args, const std::string& log) {
-  const std::string exe = std::string(CSEF_BINARY_DIR) + "/apps/csef";
-  std::vector<std::string> all{exe};
-  all.insert(all.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (std::string& a : all) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
-  posix_spawn_file_actions_adddup2(&actions, 1, 2);
-  pid_t pid = -1;
-  MemoryChild c;
-  const int rc = posix_spawn(&pid, exe.c_str(), &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  if (rc != 0) return c;
-  struct rusage usage {};
-  if (::wait4(pid, &c.status, 0, &usage) == pid) c.max_rss_kib = usage.ru_maxrss;
-  return c;
-}
-
-std::string memory_slurp(const std::string& path) {
-  std::ifstream in(path);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
 // The planned peak in MiB, read from the refusal under a 1 KiB limit ("needs up to X MiB").
 double memory_planned_mib(const std::string& config, const fs::path& dir) {
   const std::string log = (dir / "plan.log").string();
-  const MemoryChild c = memory_run(
+  const csef::test::HardeningChild c = csef::test::hardening_run_child(
       {"bake", config, "--out", (dir / "plan.h5").string(), "-q", "--max-memory", "1K"}, log);
-  const std::string text = memory_slurp(log);
+  const std::string text = csef::test::hardening_read(log);
   INFO(text);
   REQUIRE(WIFEXITED(c.status));
   REQUIRE(WEXITSTATUS(c.status) != 0);
@@ -82,10 +44,11 @@ void memory_check_bake(const std::string& config, const fs::path& dir, const std
   // The limit: the plan rounded up to a whole MiB. The bake must run, and stay under it.
   const auto limit_mib = static_cast<long>(std::ceil(planned)) + 1;
   const std::string log = (dir / "bake.log").string();
-  const MemoryChild c = memory_run({"bake", config, "--out", (dir / out).string(), "-q",
-                                    "--max-memory", std::to_string(limit_mib) + "M"},
-                                   log);
-  INFO(memory_slurp(log));
+  const csef::test::HardeningChild c =
+      csef::test::hardening_run_child({"bake", config, "--out", (dir / out).string(), "-q",
+                                       "--max-memory", std::to_string(limit_mib) + "M"},
+                                      log);
+  INFO(csef::test::hardening_read(log));
   INFO("planned " << planned << " MiB, limit " << limit_mib << " MiB, peak "
                   << c.max_rss_kib / 1024.0 << " MiB");
   REQUIRE(WIFEXITED(c.status));
@@ -95,12 +58,12 @@ void memory_check_bake(const std::string& config, const fs::path& dir, const std
   for (const std::string& o : outputs) CHECK(fs::exists(dir / o));
   // Under the peak by a megabyte less than the plan: refused, nothing written.
   for (const std::string& o : outputs) fs::remove(dir / o);
-  const MemoryChild refused =
-      memory_run({"bake", config, "--out", (dir / out).string(), "-q", "--max-memory",
-                  std::to_string(static_cast<long>(std::floor(planned)) - 1) + "M"},
-                 log);
+  const csef::test::HardeningChild refused = csef::test::hardening_run_child(
+      {"bake", config, "--out", (dir / out).string(), "-q", "--max-memory",
+       std::to_string(static_cast<long>(std::floor(planned)) - 1) + "M"},
+      log);
   CHECK(WEXITSTATUS(refused.status) != 0);
-  CHECK(memory_slurp(log).find("max_memory allows") != std::string::npos);
+  CHECK(csef::test::hardening_read(log).find("max_memory allows") != std::string::npos);
   for (const std::string& o : outputs) CHECK_FALSE(fs::exists(dir / o));
 }
 
@@ -134,24 +97,8 @@ store_gradient = true
     memory_check_bake(config, dir, "a.h5", {"a_right.h5", "a_left.h5"});
   }
   SECTION("TSEF of the 4-DoF arm with both OctoMap trees") {
-    const std::string config = csef::test::write_text(dir / "t.ini", R"([field]
-kind = tsef
-model = upper_limb4
-[subject]
-name = t
-height = 1.75
-arm = right
-[task]
-name = t
-region = point
-q_opt = 0, 0, 0, pi/6
-weights = 1, 1, 1, 2
-p0 = 0, 0, 0
-[grid]
-spacing = 0.03
-[output]
-octomap = true
-)");
+    const std::string config =
+        csef::test::write_text(dir / "t.ini", csef::test::hardening_tsef4_config("0.03"));
     memory_check_bake(config, dir, "t.h5", {"t.h5", "t.ot", "t.color.ot"});
   }
 }

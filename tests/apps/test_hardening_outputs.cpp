@@ -7,14 +7,12 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <string>
 
 #include "cli_harness.hpp"
 #include "csef/formats/hdf5_io.hpp"
+#include "hardening_test_util.hpp"
 
 using csef::test::csef_run;
 
@@ -22,51 +20,13 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const char* const kOutputsConfig = R"([field]
-kind = csef
-model = planar2
-[subject]
-name = t
-[task]
-name = t
-region = ball
-q_opt = pi/4, -pi/3
-epsilon = 0.5
-weights = 1, 1
-[grid]
-points = 21, 21
-)";
-
-std::string outputs_read(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-// No hidden staging, scratch or backup file is left in `dir`.
-void outputs_no_temporaries(const fs::path& dir) {
-  for (const auto& e : fs::directory_iterator(dir)) {
-    INFO(e.path());
-    CHECK(e.path().filename().string().find(".tmp.") == std::string::npos);
-  }
-}
-
-// Sets an environment variable for one scope (the figure scripts read CSEF_PYTHON).
-struct OutputsEnv {
-  std::string name;
-  OutputsEnv(std::string n, const std::string& value) : name(std::move(n)) {
-    ::setenv(name.c_str(), value.c_str(), 1);
-  }
-  ~OutputsEnv() { ::unsetenv(name.c_str()); }
-  OutputsEnv(const OutputsEnv&) = delete;
-  OutputsEnv& operator=(const OutputsEnv&) = delete;
-};
-
 }  // namespace
 
 TEST_CASE("slice refuses FIFO and directory targets and writes CSV and PNG all or nothing",
           "[cli][hardening][outputs]") {
   const auto dir = csef::test::scratch_dir("hardening_slice_outputs");
-  const std::string config = csef::test::write_text(dir / "c.ini", kOutputsConfig);
+  const std::string config =
+      csef::test::write_text(dir / "c.ini", csef::test::kHardeningPlanarConfig);
   const std::string field = (dir / "f.h5").string();
   REQUIRE(csef_run({"bake", config, "--out", field, "--quiet"}).code == 0);
   const std::string fifo = (dir / "fifo.csv").string();
@@ -96,23 +56,23 @@ TEST_CASE("slice refuses FIFO and directory targets and writes CSV and PNG all o
   // The figure fails (no usable python): the old CSV stays, no PNG, no scratch CSV.
   csef::test::write_text(csv, "old");
   {
-    const OutputsEnv python("CSEF_PYTHON", "/bin/false");
+    const csef::test::HardeningEnv python("CSEF_PYTHON", "/bin/false");
     r = csef_run({"slice", field, "--csv", csv, "--png", png});
     CHECK(r.code != 0);
     CHECK(csef::test::line_count(r.err) == 1);
-    CHECK(outputs_read(csv) == "old");
+    CHECK(csef::test::hardening_read(csv) == "old");
     CHECK_FALSE(fs::exists(png));
     r = csef_run({"slice", field, "--png", png});  // the CSV is a scratch file
     CHECK(r.code != 0);
     CHECK_FALSE(fs::exists(png));
   }
-  outputs_no_temporaries(dir);
+  csef::test::hardening_no_temporaries(dir);
   // And a good run replaces the CSV.
   r = csef_run({"slice", field, "--csv", csv});
   INFO(r.err);
   REQUIRE(r.code == 0);
-  CHECK(outputs_read(csv).rfind("q1,q2,value", 0) == 0);
-  outputs_no_temporaries(dir);
+  CHECK(csef::test::hardening_read(csv).rfind("q1,q2,value", 0) == 0);
+  csef::test::hardening_no_temporaries(dir);
 }
 
 TEST_CASE("plan refuses a non-regular target before writing any of its files",
@@ -130,20 +90,20 @@ TEST_CASE("plan refuses a non-regular target before writing any of its files",
   // The figure fails: neither the CSV nor the HDF5 file appears.
   fs::remove(prefix + ".h5");
   {
-    const OutputsEnv python("CSEF_PYTHON", "/bin/false");
+    const csef::test::HardeningEnv python("CSEF_PYTHON", "/bin/false");
     r = csef_run({"plan", config, "--case", "a", "--out", prefix});
     CHECK(r.code != 0);
     CHECK_FALSE(fs::exists(prefix + ".csv"));
     CHECK_FALSE(fs::exists(prefix + ".h5"));
     CHECK_FALSE(fs::exists(prefix + ".png"));
   }
-  outputs_no_temporaries(dir);
+  csef::test::hardening_no_temporaries(dir);
   r = csef_run({"plan", config, "--case", "a", "--out", prefix, "--no-figure"});
   INFO(r.err);
   REQUIRE(r.code == 0);
-  CHECK(outputs_read(prefix + ".h5").compare(0, 8, "\x89HDF\r\n\x1a\n") == 0);
+  CHECK(csef::test::hardening_read(prefix + ".h5").compare(0, 8, "\x89HDF\r\n\x1a\n") == 0);
   CHECK(fs::exists(prefix + ".csv"));
-  outputs_no_temporaries(dir);
+  csef::test::hardening_no_temporaries(dir);
 }
 
 TEST_CASE("experiment refuses a non-folder --out and writes its files all or nothing",
@@ -167,10 +127,10 @@ TEST_CASE("experiment refuses a non-folder --out and writes its files all or not
         std::string::npos);
   CHECK(fs::is_fifo(out / "random.csv"));
   CHECK_FALSE(fs::exists(out / "table1.md"));
-  outputs_no_temporaries(out);
+  csef::test::hardening_no_temporaries(out);
   // A new folder whose run fails is removed again.
   {
-    const OutputsEnv python("CSEF_PYTHON", "/bin/false");
+    const csef::test::HardeningEnv python("CSEF_PYTHON", "/bin/false");
     r = csef_run({"experiment", "table1", "--config", config, "--random", "0", "--out",
                   (dir / "new").string()});
     CHECK(r.code != 0);
@@ -180,7 +140,8 @@ TEST_CASE("experiment refuses a non-folder --out and writes its files all or not
 
 TEST_CASE("inspect prints the file's schema version", "[cli][hardening]") {
   const auto dir = csef::test::scratch_dir("hardening_inspect_version");
-  const std::string config = csef::test::write_text(dir / "c.ini", kOutputsConfig);
+  const std::string config =
+      csef::test::write_text(dir / "c.ini", csef::test::kHardeningPlanarConfig);
   const std::string field = (dir / "f.h5").string();
   REQUIRE(csef_run({"bake", config, "--out", field, "--quiet"}).code == 0);
   // A version 1 file says v1: formats_tests, "a file without its definition checksum is
@@ -192,7 +153,8 @@ TEST_CASE("inspect prints the file's schema version", "[cli][hardening]") {
 
 TEST_CASE("verify never passes a file whose tolerance is not finite", "[cli][hardening]") {
   const auto dir = csef::test::scratch_dir("hardening_verify_tolerance");
-  const std::string config = csef::test::write_text(dir / "c.ini", kOutputsConfig);
+  const std::string config =
+      csef::test::write_text(dir / "c.ini", csef::test::kHardeningPlanarConfig);
   const std::string good = (dir / "good.h5").string();
   REQUIRE(csef_run({"bake", config, "--out", good, "--quiet"}).code == 0);
   auto file = csef::formats::read_field(good);
