@@ -261,11 +261,14 @@ Result<void> write_schema_file(const std::string& file, const FieldFile& field,
     return make_error("this HDF5 library has no deflate (zlib) filter; use deflate_level 0");
   }
   // Track attribute and link creation order so read_field returns attributes and layers in
-  // the order they were given (HDF5 otherwise lists them by name).
+  // the order they were given (HDF5 otherwise lists them by name). No times on the root
+  // group either (the file creation list is the root group's creation list): its object
+  // header would otherwise hold the creation second, and two bakes of one field differ.
   PlistHandle fcpl(H5Pcreate(H5P_FILE_CREATE));
   constexpr unsigned kOrder = H5P_CRT_ORDER_TRACKED | H5P_CRT_ORDER_INDEXED;
   if (!fcpl || H5Pset_attr_creation_order(fcpl.get(), kOrder) < 0 ||
-      H5Pset_link_creation_order(fcpl.get(), kOrder) < 0) {
+      H5Pset_link_creation_order(fcpl.get(), kOrder) < 0 ||
+      H5Pset_obj_track_times(fcpl.get(), false) < 0) {
     return hdf5_error("cannot create file properties");
   }
   // The 1.10 file format checksums every piece of metadata (superblock, object headers,

@@ -1,10 +1,12 @@
 // write_field -> read_field must reproduce the FieldFile exactly, for every dimension.
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <limits>
+#include <thread>
 #include <variant>
 
 #include <catch2/catch.hpp>
@@ -146,6 +148,9 @@ TEST_CASE("writing the same field twice gives identical bytes", "[formats][round
   TempDir dir;
   const FieldFile f = test::small_field();
   REQUIRE(write_field(dir.file("a.h5"), f).ok());
+  // Past the next whole second: HDF5 object times have a resolution of one second, so a
+  // time left in any object header (the root group's, a dataset's) makes the bytes differ.
+  std::this_thread::sleep_for(std::chrono::milliseconds(1100));
   REQUIRE(write_field(dir.file("b.h5"), f).ok());
   auto slurp = [](const std::string& p) {
     std::ifstream in(p, std::ios::binary);
