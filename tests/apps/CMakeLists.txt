@@ -1,4 +1,5 @@
-csef_add_test(cli_tests SOURCES test_parse.cpp test_config.cpp test_commands.cpp test_assessor.cpp test_tsef_cli.cpp LIBS csef_cli)
+csef_add_test(cli_tests SOURCES test_parse.cpp test_config.cpp test_commands.cpp test_assessor.cpp test_tsef_cli.cpp
+  test_lossy_cli.cpp LIBS csef_cli)
 csef_add_test(plan_cli_tests SOURCES test_plan_cli.cpp LIBS csef_cli)
 csef_add_test(hardening_cli_tests
   SOURCES test_hardening.cpp test_hardening_outputs.cpp test_hardening_memory.cpp LIBS csef_cli)

@@ -43,7 +43,8 @@ struct Accumulator {
       double t = 0.0;
       for (double a : angles) t += a;
       s.mean_angle_deg = t / static_cast<double>(angles.size());
-      s.p99_angle_deg = angles[static_cast<std::size_t>(0.99 * static_cast<double>(angles.size() - 1))];
+      s.p99_angle_deg =
+          angles[static_cast<std::size_t>(0.99 * static_cast<double>(angles.size() - 1))];
     }
     return s;
   }
@@ -94,10 +95,11 @@ VerifyReport verify_csef(const fields::CsefDefinition& field, const runtime::Any
     }
     max_abs = std::max(max_abs, std::abs(fields::evaluate(field, q).value));
   }
-  r.bound = default_value_bound(field, grid, max_abs);
+  const double lossy = options.quantize_error >= 0.0 ? options.quantize_error : NAN;
+  r.bound = default_value_bound(field, grid, max_abs) + lossy;
   r.tolerance = options.tolerance >= 0.0 ? options.tolerance : r.bound;
   // A bound made infinite (or NaN) by absurd metadata would pass anything: never PASS then.
-  r.passed = std::isfinite(r.tolerance) &&
+  r.passed = std::isfinite(r.tolerance) && std::isfinite(lossy) &&
              std::max(r.random_points.max_abs, r.cell_midpoints.max_abs) <= r.tolerance;
   return r;
 }

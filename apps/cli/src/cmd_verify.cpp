@@ -1,8 +1,10 @@
 // csef verify FILE: rebuild the analytic field from the file's metadata and compare.
 #include <algorithm>
+#include <cmath>
 #include <iomanip>
 #include <ostream>
 #include <sstream>
+#include <variant>
 #include <vector>
 
 #include "command_line.hpp"
@@ -32,14 +34,13 @@ void print(std::ostream& out, const char* label, const ErrorStats& s) {
 
 int run_verify(const Args& args, std::ostream& out, std::ostream& err) {
   po::options_description desc("options");
-  desc.add_options()
-      ("file", po::value<std::string>()->required(), "baked field (.h5)")
-      ("samples,n", po::value<std::string>()->default_value("20000"),
-       "random points (and as many random cell midpoints)")
-      ("tolerance,t", po::value<std::string>(),
-       "max |value error| (rad); default: half the weighted cell diagonal + float rounding "
-       "(assessor fields: the bounds derived in docs/distance_transform.md)")
-      ("seed", po::value<std::string>()->default_value("1"), "random seed");
+  desc.add_options()("file", po::value<std::string>()->required(), "baked field (.h5)")(
+      "samples,n", po::value<std::string>()->default_value("20000"),
+      "random points (and as many random cell midpoints)")(
+      "tolerance,t", po::value<std::string>(),
+      "max |value error| (rad); default: half the weighted cell diagonal + float rounding "
+      "(assessor fields: the bounds derived in docs/distance_transform.md)")(
+      "seed", po::value<std::string>()->default_value("1"), "random seed");
   po::positional_options_description pos;
   pos.add("file", 1);
   ParsedCommand p = parse_command("verify", args, desc, pos, "FILE.h5 [options]", out, err);
@@ -74,10 +75,12 @@ int run_verify(const Args& args, std::ostream& out, std::ostream& err) {
     Result<TsefVerifyReport> r = verify_tsef(file.value(), to);
     if (!r) return err << "csef verify: " << path << ": " << r.error() << "\n", kExitBadInput;
     out << std::setprecision(4);
-    out << "verify " << path << " against a brute-force ergonomic IK (dense joint sampling, "
+    out << "verify " << path
+        << " against a brute-force ergonomic IK (dense joint sampling, "
            "Newton projection, nullspace descent)\n"
         << "  " << r->voxels << " random reachable voxels: baked above brute force by at most "
-        << r->max_above << " rad, below by at most " << r->max_below << " rad; brute force found no "
+        << r->max_above << " rad, below by at most " << r->max_below
+        << " rad; brute force found no "
         << "solution at " << r->brute_missed << "\n"
         << "  stored q*: max |FK(q*) - p| " << r->max_fk_error << " m, max joint-limit excess "
         << r->max_limit_excess << " rad, max |F_e - f_e(q*)| " << r->max_qstar_mismatch << " rad\n"
@@ -138,12 +141,20 @@ int run_verify(const Args& args, std::ostream& out, std::ostream& err) {
   Result<runtime::AnyGrid> grid = formats::to_runtime_grid(file.value());
   if (!grid) return err << "csef verify: " << path << ": " << grid.error() << "\n", kExitBadInput;
 
+  // A lossy file (docs/formats.md, "Lossy mode") states its bound on |stored - baked|.
+  if (const formats::Attribute* q = file->find_attribute("quantize_error")) {
+    const double* e = std::get_if<double>(&q->value);
+    options.quantize_error = e ? *e : NAN;
+  }
   const VerifyReport r = verify_csef(field.value(), grid.value(), options);
   out << std::setprecision(4);
   out << "verify " << path << " against the analytic CSEF from its metadata\n";
   print(out, "  random points ", r.random_points);
   print(out, "  cell midpoints", r.cell_midpoints);
-  out << "  tolerance " << r.tolerance << " rad (default bound " << r.bound << ")\n";
+  out << "  tolerance " << r.tolerance << " rad (default bound " << r.bound;
+  if (options.quantize_error != 0.0)
+    out << ", of which the lossy file's quantize_error " << options.quantize_error;
+  out << ")\n";
   out << (r.passed ? "PASS" : "FAIL") << "\n";
   return r.passed ? kExitOk : kExitCheckFailed;
 }

@@ -12,13 +12,17 @@ namespace csef::verify {
 struct VerifyOptions {
   std::uint64_t samples = 20000;  ///< random points, and as many random cell midpoints
   std::uint64_t seed = 1;
-  double tolerance = -1.0;        ///< max |value error| allowed (rad); < 0: the default bound
+  double tolerance = -1.0;  ///< max |value error| allowed (rad); < 0: the default bound
+  /// A lossy file's bound on |stored - baked| (rad; its root attribute quantize_error, 0 when
+  /// lossless): a multilinear lookup's weights sum to 1, so it moves the interpolated value by
+  /// at most this much, and the default bound grows by it (docs/formats.md, "Lossy mode").
+  double quantize_error = 0.0;
 };
 
 struct ErrorStats {
   std::uint64_t count = 0;
-  double max_abs = 0.0;   ///< rad
-  double mean_abs = 0.0;  ///< rad
+  double max_abs = 0.0;           ///< rad
+  double mean_abs = 0.0;          ///< rad
   std::uint64_t angle_count = 0;  ///< points where both gradients are non-zero and defined
   double max_angle_deg = 0.0;
   double mean_angle_deg = 0.0;
@@ -30,6 +34,7 @@ struct VerifyReport {
   ErrorStats cell_midpoints;
   double tolerance = 0.0;  ///< the tolerance applied (rad)
   double bound = 0.0;      ///< the default bound: half the weighted cell diagonal + float rounding
+                           ///< + the options' quantize_error
   bool passed = false;
 };
 
@@ -40,7 +45,8 @@ double default_value_bound(const fields::CsefDefinition& field, const runtime::A
                            double max_abs_value);
 
 /// Compares grid lookups with fields::evaluate at `samples` uniform random points of the grid
-/// box and at `samples` random cell midpoints (where multilinear error peaks).
+/// box and at `samples` random cell midpoints (where multilinear error peaks). A negative or
+/// non-finite options.quantize_error never passes.
 VerifyReport verify_csef(const fields::CsefDefinition& field, const runtime::AnyGrid& grid,
                          const VerifyOptions& options);
 

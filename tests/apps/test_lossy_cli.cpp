@@ -1,0 +1,101 @@
+// The lossy mode through the tool (docs/formats.md, "Lossy mode"): `output.quantize_error`
+// in a bake config writes the root attribute quantize_error and a smaller file, and `csef
+// verify` passes a lossy file within the stated bound (the lossless bound + e) and still
+// fails one whose values were moved beyond it.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "cli_harness.hpp"
+#include "csef/formats/hdf5_io.hpp"
+#include "hdf5_attribute.hpp"
+
+using namespace csef;
+
+namespace {
+
+// The paper's 2-DoF config (181 x 181 nodes, gradients) with `extra` lines in [output].
+std::string lossy_config(const std::filesystem::path& dir, const std::string& name,
+                         const std::string& extra) {
+  std::ifstream in(test::source_path("configs/paper_2dof.ini"));
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string config = text.str();
+  const std::size_t file_key = config.find("file = paper_2dof.h5");
+  REQUIRE(file_key != std::string::npos);
+  config.replace(file_key, std::string("file = paper_2dof.h5").size(), extra);
+  return test::write_text(dir / name, config);
+}
+
+// The "value error max" of a verify report's random-point and midpoint lines, the larger.
+double lossy_max_error(const std::string& report) {
+  double worst = 0.0;
+  for (std::size_t at = report.find("value error max "); at != std::string::npos;
+       at = report.find("value error max ", at + 1))
+    worst = std::max(worst, std::stod(report.substr(at + 16)));
+  return worst;
+}
+
+}  // namespace
+
+TEST_CASE("bake with output.quantize_error writes the bound and a smaller file", "[cli][lossy]") {
+  const auto dir = test::scratch_dir("lossy_bake");
+  const std::string exact = (dir / "exact.h5").string(), lossy = (dir / "lossy.h5").string();
+  auto a = test::csef_run({"bake", lossy_config(dir, "a.ini", ""), "--out", exact, "--quiet"});
+  INFO(a.err);
+  REQUIRE(a.code == 0);
+  auto b = test::csef_run(
+      {"bake", lossy_config(dir, "b.ini", "quantize_error = 1e-5"), "--out", lossy, "--quiet"});
+  INFO(b.err);
+  REQUIRE(b.code == 0);
+  double e = 0.0;
+  CHECK_FALSE(test::hdf5_double_attribute(exact, "/", "quantize_error", e));
+  REQUIRE(test::hdf5_double_attribute(lossy, "/", "quantize_error", e));
+  CHECK(e == 1e-5);
+  const auto exact_bytes = std::filesystem::file_size(exact);
+  const auto lossy_bytes = std::filesystem::file_size(lossy);
+  INFO("lossless " << exact_bytes << " bytes, lossy " << lossy_bytes << " bytes");
+  CHECK(lossy_bytes < exact_bytes);
+  auto inspect = test::csef_run({"inspect", lossy});
+  CHECK(inspect.out.find("quantize_error") != std::string::npos);
+}
+
+TEST_CASE("verify passes a lossy file within its stated bound and fails a damaged one",
+          "[cli][lossy]") {
+  const auto dir = test::scratch_dir("lossy_verify");
+  // e = 0.05 rad, twice the lossless bound of this grid (half the cell diagonal,
+  // 0.5 * sqrt(2) * pi / 90 = 0.0247 rad): the stored values move by up to s / 2 = 0.031 rad
+  // (s = 2^floor(log2(2 e)) = 1/16), so the lookups leave the lossless bound and only the
+  // stated one, lossless + e, holds them.
+  const std::string lossy = (dir / "lossy.h5").string();
+  auto bake = test::csef_run(
+      {"bake", lossy_config(dir, "c.ini", "quantize_error = 0.05"), "--out", lossy, "--quiet"});
+  INFO(bake.err);
+  REQUIRE(bake.code == 0);
+  const double lossless_bound = 0.5 * std::sqrt(2.0) * (std::acos(-1.0) / 90.0);
+  auto verify = test::csef_run({"verify", lossy, "--samples", "5000"});
+  INFO(verify.out << verify.err);
+  CHECK(verify.code == 0);
+  CHECK(verify.out.find("PASS") != std::string::npos);
+  CHECK(verify.out.find("of which the lossy file's quantize_error 0.05") != std::string::npos);
+  const double worst = lossy_max_error(verify.out);
+  CHECK(worst > lossless_bound);  // the lossless bound alone would fail this file
+  CHECK(worst <= lossless_bound + 0.05 + 1e-6);
+
+  // Every value moved by 0.1 rad, beyond lossless + e = 0.075 rad: checksums right, FAIL.
+  auto file = formats::read_field(lossy);
+  REQUIRE(file.ok());
+  formats::FieldFile f = file.value();
+  for (float& v : f.value.data) v += 0.1f;
+  const std::string damaged = (dir / "damaged.h5").string();
+  REQUIRE(formats::write_field(damaged, f).ok());
+  auto failed = test::csef_run({"verify", damaged, "--samples", "5000"});
+  INFO(failed.out << failed.err);
+  CHECK(failed.code == 1);
+  CHECK(failed.out.find("FAIL") != std::string::npos);
+}
