@@ -215,9 +215,10 @@ double circular_step(const SwivelFamily::Joints& a, const SwivelFamily::Joints& 
 
 class ArcSolver {
  public:
-  ArcSolver(const SwivelFamily& fam, const SwivelSweep& sweep, const CsefDefinition* cost,
-            const SweepSamples& s, SwivelSolution& out) noexcept
-      : fam_(fam), sweep_(sweep), cost_(cost), s_(s), out_(out), n_(s.n) {
+  // The sweep's angles come in with the samples (SweepSamples::phi_at), so it needs no sweep.
+  ArcSolver(const SwivelFamily& fam, const CsefDefinition* cost, const SweepSamples& s,
+            SwivelSolution& out) noexcept
+      : fam_(fam), cost_(cost), s_(s), out_(out), n_(s.n) {
     if (cost != nullptr) lipschitz_ = cost->weights.head(3).norm();
   }
 
@@ -386,7 +387,6 @@ class ArcSolver {
   }
 
   const SwivelFamily& fam_;
-  const SwivelSweep& sweep_;
   const CsefDefinition* cost_;
   const SweepSamples& s_;
   SwivelSolution& out_;
@@ -466,7 +466,7 @@ void solve_swivel(const SwivelFamily& family, const SwivelSweep& sweep, const Cs
     q[1] = next[1];
   }
   s.dq[static_cast<std::size_t>(s.n - 1)] = circular_step(last, first);
-  ArcSolver solver(family, sweep, cost, s, out);
+  ArcSolver solver(family, cost, s, out);
   solver.branch(0);
   solver.branch(1);
   out.reachable = out.count > 0;
