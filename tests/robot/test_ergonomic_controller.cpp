@@ -4,9 +4,9 @@
 
 #include <catch2/catch.hpp>
 
-#include "../planner/planner_test_util.hpp"
 #include "csef/fields/presets.hpp"
 #include "csef/robot/ergonomic_controller.hpp"
+#include "planner_test_util.hpp"
 #include "robot_test_util.hpp"
 
 using namespace csef;

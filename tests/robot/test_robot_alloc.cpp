@@ -4,11 +4,11 @@
 // window.
 #include <catch2/catch.hpp>
 
-#include "../planner/planner_test_util.hpp"
 #include "alloc_counter.hpp"
 #include "csef/fields/presets.hpp"
 #include "csef/robot/ergonomic_controller.hpp"
 #include "csef/robot/object_frame.hpp"
+#include "planner_test_util.hpp"
 #include "robot_test_util.hpp"
 
 using namespace csef;

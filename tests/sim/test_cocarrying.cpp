@@ -6,11 +6,11 @@
 
 #include <catch2/catch.hpp>
 
-#include "../planner/planner_test_util.hpp"
 #include "csef/fields/models/upper_limb4/presets.hpp"
 #include "csef/robot/cartesian_impedance.hpp"
 #include "csef/robot/object_frame.hpp"
 #include "csef/sim/cocarrying.hpp"
+#include "planner_test_util.hpp"
 
 using namespace csef;
 using sim::Vector4;

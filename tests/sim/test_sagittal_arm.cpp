@@ -6,10 +6,10 @@
 
 #include <catch2/catch.hpp>
 
-#include "../planner/planner_test_util.hpp"
 #include "csef/fields/models/planar2/presets.hpp"
 #include "csef/sim/sagittal_arm.hpp"
 #include "csef/sim/trial.hpp"
+#include "planner_test_util.hpp"
 
 using namespace csef;
 

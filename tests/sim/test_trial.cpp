@@ -4,10 +4,10 @@
 
 #include <catch2/catch.hpp>
 
-#include "../planner/planner_test_util.hpp"
 #include "csef/fields/models/upper_limb4/presets.hpp"
 #include "csef/fields/numbers.hpp"
 #include "csef/sim/trial.hpp"
+#include "planner_test_util.hpp"
 
 using namespace csef;
 

@@ -10,3 +10,9 @@ csef_target_warnings(csef_alloc_counter)
 # pair whose memory is unused (-fallocation-dce), and `delete new int` would count nothing.
 target_compile_options(csef_alloc_counter INTERFACE
                        $<$<CXX_COMPILER_ID:GNU>:-fno-allocation-dce>)
+
+# csef_test_support: the header-only helpers shared by the tests of several parts
+# (planner_test_util.hpp: a CSEF sampled straight onto a runtime grid, for the planner's,
+# robot's and simulation's tests). Its users link the parts the header needs themselves.
+add_library(csef_test_support INTERFACE)
+target_include_directories(csef_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
