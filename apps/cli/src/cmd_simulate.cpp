@@ -27,6 +27,7 @@
 #include "csef/sim/trial.hpp"
 #include "hdf5_image.hpp"
 #include "number_text.hpp"
+#include "sample_stat.hpp"
 #include "trial_log_file.hpp"
 
 namespace csef::cli {
@@ -48,23 +49,6 @@ Result<void> write_log(const std::string& path, const sim::TrialResult& r) {
   if (!image) return make_error(image.error());
   return write_text_file(path, *image);
 }
-
-struct Stat {
-  std::vector<double> v;
-  double mean() const {
-    double s = 0;
-    for (double x : v) s += x;
-    return v.empty() ? 0.0 : s / static_cast<double>(v.size());
-  }
-  double sd() const {
-    if (v.size() < 2) return 0.0;
-    const double m = mean();
-    double s = 0;
-    for (double x : v) s += (x - m) * (x - m);
-    return std::sqrt(s / static_cast<double>(v.size() - 1));
-  }
-  std::string pm(int p = 3) const { return num(mean(), p) + " +- " + num(sd(), p); }
-};
 
 }  // namespace
 
@@ -234,7 +218,7 @@ int run_simulate(const Args& args, std::ostream& out, std::ostream& err) {
     }
   reductions << "\n" << rule << "\n";
   for (const std::string& subj : order) {
-    std::map<sim::Method, std::map<std::string, Stat>> st;
+    std::map<sim::Method, std::map<std::string, SampleStat>> st;
     for (const auto& s : summaries) {
       if (s.subject != subj) continue;
       auto& m = st[s.method];

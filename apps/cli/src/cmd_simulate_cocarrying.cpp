@@ -25,19 +25,13 @@
 #include "csef/formats/hdf5_io.hpp"
 #include "csef/metadata/job_files.hpp"
 #include "hdf5_image.hpp"
+#include "number_text.hpp"
+#include "sample_stat.hpp"
 #include "trial_log_file.hpp"
 
 namespace csef::cli {
 
 namespace {
-
-std::string co_num(double v, int precision = 4) {
-  std::ostringstream o;
-  o.setf(std::ios::fixed);
-  o.precision(precision);
-  o << v;
-  return o.str();
-}
 
 // The paper's Table II (section V-B): mean and sd of the average ergonomic score per
 // subject, method and arm, for the side-by-side table.
@@ -48,23 +42,6 @@ struct PaperRow {
 };
 constexpr PaperRow kTable2[] = {{"S1", {{2.66, 0.13}, {2.36, 0.04}}, {{2.81, 0.21}, {2.50, 0.06}}},
                                 {"S2", {{2.87, 0.14}, {2.08, 0.07}}, {{2.89, 0.10}, {2.14, 0.03}}}};
-
-struct CoStat {
-  std::vector<double> v;
-  double mean() const {
-    double s = 0;
-    for (double x : v) s += x;
-    return v.empty() ? 0.0 : s / static_cast<double>(v.size());
-  }
-  double sd() const {
-    if (v.size() < 2) return 0.0;
-    const double m = mean();
-    double s = 0;
-    for (double x : v) s += (x - m) * (x - m);
-    return std::sqrt(s / static_cast<double>(v.size() - 1));
-  }
-  std::string pm(int p = 3) const { return co_num(mean(), p) + " +- " + co_num(sd(), p); }
-};
 
 // One trial's logs, an arm per group, as HDF5 (built in memory, then staged and renamed
 // into place).
@@ -240,10 +217,9 @@ int run_simulate_cocarrying(const std::string& config_path, const std::filesyste
                             r->max_executed_coupling_error, r->peak_object_force});
           }
           out << spec.name << " " << sim::to_string(m) << ": plan " << r->plan_status
-              << ", mean RULA surrogate left " << co_num(r->arm[0].summary.mean_surrogate, 3)
-              << " right " << co_num(r->arm[1].summary.mean_surrogate, 3)
-              << ", hand distance error " << co_num(1000 * r->max_executed_coupling_error, 1)
-              << " mm\n";
+              << ", mean RULA surrogate left " << num(r->arm[0].summary.mean_surrogate, 3)
+              << " right " << num(r->arm[1].summary.mean_surrogate, 3) << ", hand distance error "
+              << num(1000 * r->max_executed_coupling_error, 1) << " mm\n";
         }
       }
     }
@@ -280,7 +256,7 @@ int run_simulate_cocarrying(const std::string& config_path, const std::filesyste
   for (const Row& w : rows)
     if (std::find(subjects.begin(), subjects.end(), w.subject) == subjects.end())
       subjects.push_back(w.subject);
-  std::map<std::string, std::map<std::string, CoStat>> st;  // "S1/left/csef" -> measure
+  std::map<std::string, std::map<std::string, SampleStat>> st;  // "S1/left/csef" -> measure
   double worst_plan = 0, worst_exec = 0, peak_object = 0;
   for (const Row& w : rows) {
     auto& m = st[w.subject + "/" + w.arm + "/" + sim::to_string(w.s.method)];
@@ -318,7 +294,7 @@ int run_simulate_cocarrying(const std::string& config_path, const std::filesyste
       const bool csef = m == sim::Method::Csef;
       t2md << "| " << subj << " | " << (csef ? "CSEF-based" : "Point-to-Point");
       for (const char* arm : {"left", "right"}) {
-        const CoStat& s = st[subj + "/" + arm + "/" + sim::to_string(m)]["score"];
+        const SampleStat& s = st[subj + "/" + arm + "/" + sim::to_string(m)]["score"];
         t2md << " | " << s.pm(2);
         t2csv << subj << "," << sim::to_string(m) << "," << arm << "," << s.mean() << "," << s.sd()
               << "," << s.v.size();
@@ -333,7 +309,7 @@ int run_simulate_cocarrying(const std::string& config_path, const std::filesyste
       for (int a = 0; a < 2; ++a) {
         if (paper) {
           const double(&v)[2] = csef ? paper->csef[a] : paper->ptp[a];
-          t2md << " | " << co_num(v[0], 2) << " +- " << co_num(v[1], 2);
+          t2md << " | " << num(v[0], 2) << " +- " << num(v[1], 2);
         } else {
           t2md << " | -";
         }
@@ -344,10 +320,10 @@ int run_simulate_cocarrying(const std::string& config_path, const std::filesyste
       const std::string arm = a == 0 ? "left" : "right";
       const double x = st[subj + "/" + arm + "/csef"]["score"].mean();
       const double y = st[subj + "/" + arm + "/ptp"]["score"].mean();
-      red << "| " << subj << " | " << arm << " | " << co_num(y > 0 ? 100.0 * (y - x) / y : 0.0, 2)
+      red << "| " << subj << " | " << arm << " | " << num(y > 0 ? 100.0 * (y - x) / y : 0.0, 2)
           << " | ";
       if (paper)
-        red << co_num(100.0 * (paper->ptp[a][0] - paper->csef[a][0]) / paper->ptp[a][0], 2);
+        red << num(100.0 * (paper->ptp[a][0] - paper->csef[a][0]) / paper->ptp[a][0], 2);
       else
         red << "-";
       red << " |\n";
@@ -378,12 +354,11 @@ int run_simulate_cocarrying(const std::string& config_path, const std::filesyste
            << x["effort"].pm(1) << " | " << x["force"].pm(1) << " | " << x["tau"].pm(2) << " | "
            << x["rate"].pm(0) << " | " << x["final"].pm(3) << " |\n";
       }
-  md << red.str() << "\nGrasp distance: the CSEF plans hold it within "
-     << co_num(1000 * worst_plan, 3) << " mm, the executed hands within "
-     << co_num(1000 * worst_exec, 1) << " mm; peak object force " << co_num(peak_object, 1)
-     << " N.\n\nSimulated " << co_num(simulated, 1) << " s (two Pandas, two arms) in "
-     << co_num(wall, 1) << " s of wall time (real-time factor "
-     << co_num(wall > 0 ? simulated / wall : 0.0, 1) << ").\n";
+  md << red.str() << "\nGrasp distance: the CSEF plans hold it within " << num(1000 * worst_plan, 3)
+     << " mm, the executed hands within " << num(1000 * worst_exec, 1) << " mm; peak object force "
+     << num(peak_object, 1) << " N.\n\nSimulated " << num(simulated, 1)
+     << " s (two Pandas, two arms) in " << num(wall, 1) << " s of wall time (real-time factor "
+     << num(wall > 0 ? simulated / wall : 0.0, 1) << ").\n";
   if (auto w = write_text_file((dir / "summary.md").string(), md.str()); !w) return fail(w.error());
   out << red.str().substr(1) << "wrote " << (dir / "table2.md").string() << ", "
       << (dir / "table2.csv").string() << ", " << (dir / "summary.md").string() << ", "
