@@ -158,7 +158,8 @@ TEST_CASE("a damaged object header gives one line from inspect and verify, nothi
   const std::string file = source_path("tests/apps/data/damaged_object_header.h5");
   const auto dir = scratch_dir("damaged-header");
   // Under LeakSanitizer the loss inside HDF5 is reported at exit; fuzz/lsan.supp names it.
-  const std::string env = "LSAN_OPTIONS=suppressions=" + source_path("fuzz/lsan.supp") + " ";
+  const std::string env =
+      "LSAN_OPTIONS=suppressions=" + source_path("fuzz/lsan.supp") + ":print_suppressions=0 ";
   for (const std::string cmd : {"inspect", "verify"}) {
     const std::string log = (dir / (cmd + ".err")).string();
     const int status = std::system(
