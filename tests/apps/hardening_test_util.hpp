@@ -22,44 +22,32 @@ extern char** environ;
 
 namespace csef::test {
 
-/// A planar2 CSEF (ball region, 21 x 21 nodes): bakes in milliseconds.
-inline constexpr const char* kHardeningPlanarConfig = R"([field]
-kind = csef
-model = planar2
-[subject]
-name = t
-[task]
-name = t
-region = ball
-q_opt = pi/4, -pi/3
-epsilon = 0.5
-weights = 1, 1
-[grid]
-points = 21, 21
-)";
+/// A planar2 field of `kind` (csef or tsef) on the ball region about the paper's q_opt, with
+/// `grid` (the [grid] section's lines and anything after).
+inline std::string hardening_planar_config(const std::string& kind, const std::string& grid) {
+  return "[field]\nkind = " + kind +
+         "\nmodel = planar2\n[subject]\nname = t\n[task]\nname = t\nregion = ball\n"
+         "q_opt = pi/4, -pi/3\nepsilon = 0.5\nweights = 1, 1\n" +
+         grid;
+}
+
+/// A planar2 CSEF of 21 x 21 nodes: bakes in milliseconds.
+inline const std::string kHardeningPlanarConfig =
+    hardening_planar_config("csef", "[grid]\npoints = 21, 21\n");
+
+/// A field of `kind` of the 4-DoF right arm (1.75 m) about the point q_opt = (0, 0, 0, pi/6),
+/// with `grid` (the [grid] section's lines and anything after).
+inline std::string hardening_arm4_config(const std::string& kind, const std::string& grid) {
+  return "[field]\nkind = " + kind +
+         "\nmodel = upper_limb4\n[subject]\nname = t\nheight = 1.75\narm = right\n[task]\n"
+         "name = t\nregion = point\nq_opt = 0, 0, 0, pi/6\nweights = 1, 1, 1, 2\n" +
+         grid;
+}
 
 /// A TSEF of the 4-DoF right arm with both OctoMap trees, on a grid of `spacing` (m).
 inline std::string hardening_tsef4_config(const std::string& spacing) {
-  return R"([field]
-kind = tsef
-model = upper_limb4
-[subject]
-name = t
-height = 1.75
-arm = right
-[task]
-name = t
-region = point
-q_opt = 0, 0, 0, pi/6
-weights = 1, 1, 1, 2
-p0 = 0, 0, 0
-[grid]
-spacing = )" +
-         spacing +
-         R"(
-[output]
-octomap = true
-)";
+  return hardening_arm4_config(
+      "tsef", "p0 = 0, 0, 0\n[grid]\nspacing = " + spacing + "\n[output]\noctomap = true\n");
 }
 
 /// The bytes of the file at `path` ("" when it cannot be read).

@@ -74,22 +74,9 @@ TEST_CASE("bake --max-memory bounds the peak resident size of csef and tsef bake
   if (csef::test::kSanitized) return;  // ASan's shadow memory counts in ru_maxrss
   const auto dir = csef::test::scratch_dir("hardening_memory");
   SECTION("analytic CSEF, 4-DoF with gradients, 1.2 million nodes") {
-    const std::string config = csef::test::write_text(dir / "c.ini", R"([field]
-kind = csef
-model = upper_limb4
-[subject]
-name = t
-height = 1.75
-arm = right
-[task]
-name = t
-region = point
-q_opt = 0, 0, 0, pi/6
-weights = 1, 1, 1, 2
-[grid]
-points = 33, 33, 33, 33
-store_gradient = true
-)");
+    const std::string config = csef::test::write_text(
+        dir / "c.ini", csef::test::hardening_arm4_config(
+                           "csef", "[grid]\npoints = 33, 33, 33, 33\nstore_gradient = true\n"));
     memory_check_bake(config, dir, "c.h5", {"c.h5"});
   }
   SECTION("assessor region (distance transform), both arms") {

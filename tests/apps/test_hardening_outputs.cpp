@@ -174,21 +174,9 @@ TEST_CASE("verify never passes a file whose tolerance is not finite", "[cli][har
 TEST_CASE("TSEF flags and counts out of range and a non-finite q_opt are refused on load",
           "[cli][hardening]") {
   const auto dir = csef::test::scratch_dir("hardening_tsef_layers");
-  const std::string config = csef::test::write_text(dir / "t.ini", R"([field]
-kind = tsef
-model = planar2
-[subject]
-name = t
-[task]
-name = t
-region = ball
-q_opt = pi/4, -pi/3
-epsilon = 0.5
-weights = 1, 1
-p0 = 0, 0
-[grid]
-spacing = 0.1
-)");
+  const std::string config = csef::test::write_text(
+      dir / "t.ini",
+      csef::test::hardening_planar_config("tsef", "p0 = 0, 0\n[grid]\nspacing = 0.1\n"));
   const std::string good = (dir / "good.h5").string();
   REQUIRE(csef_run({"bake", config, "--out", good, "--quiet"}).code == 0);
   auto file = csef::formats::read_field(good);
