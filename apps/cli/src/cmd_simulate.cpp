@@ -19,7 +19,6 @@
 #include "command_line.hpp"
 #include "csef/baker/bake_job.hpp"
 #include "csef/cli/cocarrying_config.hpp"
-#include "csef/cli/figure_script.hpp"
 #include "csef/cli/path_output.hpp"
 #include "csef/cli/sim_config.hpp"
 #include "csef/formats/hdf5_io.hpp"
@@ -28,6 +27,7 @@
 #include "hdf5_image.hpp"
 #include "number_text.hpp"
 #include "sample_stat.hpp"
+#include "sim_figures.hpp"
 #include "trial_log_file.hpp"
 
 namespace csef::cli {
@@ -255,12 +255,7 @@ int run_simulate(const Args& args, std::ostream& out, std::ostream& err) {
       << (dir / "trials").string() << "\n";
 
   if (!p.vm.count("no-figures")) {
-    Result<void> fig = run_figure_script(
-        "plot_sim.py",
-        {(dir / "summary.csv").string(), (dir / "series.csv").string(), dir.string()});
-    if (!fig) return fail("figures: " + fig.error() + " (use --no-figures to skip them)");
-    out << "figures: " << (dir / "sim_scores.png").string() << ", "
-        << (dir / "sim_rmse.png").string() << ", " << (dir / "sim_hand_paths.png").string() << "\n";
+    if (Result<void> fig = draw_sim_figures(dir, out); !fig) return fail(fig.error());
   }
   return kExitOk;
 }

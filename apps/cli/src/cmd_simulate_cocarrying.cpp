@@ -19,7 +19,6 @@
 #include "cmd_simulate_cocarrying.hpp"
 #include "csef/cli/cocarrying_config.hpp"
 #include "csef/cli/commands.hpp"
-#include "csef/cli/figure_script.hpp"
 #include "csef/cli/path_output.hpp"
 #include "csef/fields/rula_optimum.hpp"
 #include "csef/formats/hdf5_io.hpp"
@@ -27,6 +26,7 @@
 #include "hdf5_image.hpp"
 #include "number_text.hpp"
 #include "sample_stat.hpp"
+#include "sim_figures.hpp"
 #include "trial_log_file.hpp"
 
 namespace csef::cli {
@@ -366,12 +366,7 @@ int run_simulate_cocarrying(const std::string& config_path, const std::filesyste
       << (dir / "trials").string() << "\n";
 
   if (figures) {
-    Result<void> fig = run_figure_script(
-        "plot_sim.py",
-        {(dir / "summary.csv").string(), (dir / "series.csv").string(), dir.string()});
-    if (!fig) return fail("figures: " + fig.error() + " (use --no-figures to skip them)");
-    out << "figures: " << (dir / "sim_scores.png").string() << ", "
-        << (dir / "sim_rmse.png").string() << ", " << (dir / "sim_hand_paths.png").string() << "\n";
+    if (Result<void> fig = draw_sim_figures(dir, out); !fig) return fail(fig.error());
   }
   return kExitOk;
 }
