@@ -12,6 +12,13 @@
 namespace csef::runtime::test {
 namespace {
 
+// A grid with random (not smooth) values in [-1, 1) and gradients in [-3, 3) on `axes`.
+template <int D>
+Grid<D> random_hermite_grid(std::mt19937_64& rng, const std::array<Axis, D>& axes) {
+  const std::size_t n = node_count<D>(axes);
+  return make_grid<D>(axes, random_values(rng, n), random_values(rng, n * D, -3.0, 3.0));
+}
+
 // p(x) = 2 - 3x + 1.5x^2 + 0.5x^3: on nodes that are multiples of 1/2 its values and
 // derivatives are exact floats.
 double cubic(double x) { return 2.0 - 3.0 * x + 1.5 * x * x + 0.5 * x * x * x; }
@@ -128,10 +135,8 @@ TEMPLATE_TEST_CASE("hermite gradient matches central differences of its value",
   constexpr int D = TestType::value;
   std::mt19937_64 rng(15 + D);
   const std::array<Axis, D> axes = random_axes<D>(rng);
-  const std::size_t n = node_count<D>(axes);
   // Random (not smooth) data: the kernel must differentiate its own cubic, whatever it is.
-  const Grid<D> grid =
-      make_grid<D>(axes, random_values(rng, n), random_values(rng, n * D, -3.0, 3.0));
+  const Grid<D> grid = random_hermite_grid<D>(rng, axes);
   for (int i = 0; i < 2000; ++i) {
     const Vec<D> q = random_cell_interior<D>(rng, axes, 0.1);
     const Sample<D> s = grid.sample_hermite(q);
@@ -264,8 +269,7 @@ TEMPLATE_TEST_CASE("hermite on interleaved records matches the term-by-term elem
   std::mt19937_64 rng(18 + D);
   const std::array<Axis, D> axes = random_axes<D>(rng);
   const std::size_t n = node_count<D>(axes);
-  const Grid<D> grid =
-      make_grid<D>(axes, random_values(rng, n), random_values(rng, n * D, -3.0, 3.0));
+  const Grid<D> grid = random_hermite_grid<D>(rng, axes);
   for (int i = 0; i < 3000; ++i) {
     // Random points, nodes and the upper faces (the last record of the array included).
     Vec<D> q = random_point<D>(rng, axes);
