@@ -1,9 +1,10 @@
-// bench_lookup: nanoseconds per value + gradient query of csef::runtime grids, next to the
-// lean floor (lookup_passes.hpp: the cell index and the 2^D corner floats loaded and summed,
-// nothing else). Two query streams per dimension: a coherent path (small steps, as a 1 kHz
-// controller queries) and uniformly random points. Prints a table of medians.
-// bench_lookup_heavy is the same program with the query loops compiled in a separate
-// translation unit that holds other heavy code (lookup_heavy_tu.cpp).
+// bench_lookup: nanoseconds per value + gradient query of csef::runtime grids, next to two
+// floors (lookup_passes.hpp): the lean floor (the cell index and the 2^D corner floats loaded
+// and summed, nothing else) and the contract floor (the lean floor plus the runtime's own box
+// test and local coordinates, which the query contract makes every query do). Two query streams per
+// dimension: a coherent path (small steps, as a 1 kHz controller queries) and uniformly random
+// points. Prints a table of medians. bench_lookup_heavy is the same program with the query loops
+// compiled in a separate translation unit that holds other heavy code (lookup_heavy_tu.cpp).
 //
 //   bench_lookup [--reps N] [--queries N]
 //
@@ -130,6 +131,7 @@ template <int D>
 void run(const Options& opt, int count) {
   Grid<D> grid = make_grid<D>(count);
   const csef::bench::LeanFloor<D> floor(grid);
+  const csef::bench::ContractFloor<D> contract(grid);
   Grid<D> hermite = grid;
   if (!hermite.set_interpolation(csef::runtime::Interpolation::CubicHermite)) std::exit(1);
   const std::size_t n = opt.queries;
@@ -137,21 +139,27 @@ void run(const Options& opt, int count) {
     const std::vector<double> q =
         std::strcmp(path, "coherent") == 0 ? coherent_path<D>(grid, n) : random_points<D>(grid, n);
     auto floor_pass = [&] { return csef::bench::floor_pass<D>(floor, q.data(), n); };
+    auto contract_pass = [&] { return csef::bench::contract_pass<D>(contract, q.data(), n); };
     auto linear_pass = [&] { return csef::bench::linear_pass<D>(grid, q.data(), n); };
     auto hermite_pass = [&] { return csef::bench::hermite_pass<D>(hermite, q.data(), n); };
-    // Warm-up (pages in the data, trains the predictors), then the three variants take
+    // Warm-up (pages in the data, trains the predictors), then the four variants take
     // turns within every repetition, so a burst of load from elsewhere on the machine hits
     // them alike; the median discards the disturbed repetitions.
-    g_sink = g_sink + floor_pass() + linear_pass() + hermite_pass();
-    std::vector<double> t_floor, t_linear, t_hermite;
+    g_sink = g_sink + floor_pass() + contract_pass() + linear_pass() + hermite_pass();
+    std::vector<double> t_floor, t_contract, t_linear, t_hermite;
     for (int r = 0; r < opt.reps; ++r) {
       t_floor.push_back(time_pass(n, floor_pass));
+      t_contract.push_back(time_pass(n, contract_pass));
       t_linear.push_back(time_pass(n, linear_pass));
       t_hermite.push_back(time_pass(n, hermite_pass));
     }
-    const double f = median(t_floor), l = median(t_linear), h = median(t_hermite);
-    std::printf("| %d | %d^%d = %zu | %-8s | %6.1f | %6.1f | %6.1f | %5.2f | %5.2f |\n", D, count,
-                D, grid.node_count(), path, f, l, h, l / f, h / f);
+    const double f = median(t_floor), c = median(t_contract), l = median(t_linear),
+                 h = median(t_hermite);
+    std::printf(
+        "| %d | %d^%d | %-8s | %5.1f | %5.1f | %5.1f | %6.1f | %4.2f | %4.2f | %5.2f | %4.2f | "
+        "%5.2f "
+        "|\n",
+        D, count, D, path, f, c, l, h, c / f, l / f, h / f, l / c, h / c);
   }
 }
 
@@ -178,8 +186,10 @@ int main(int argc, char** argv) {
 #endif
   std::printf("%s: median of %d passes of %zu queries; CPU ns per value+gradient query\n\n", name,
               opt.reps, opt.queries);
-  std::printf("| D | nodes | path | floor | multilinear | hermite | ml/floor | hermite/floor |\n");
-  std::printf("|---|-------|------|------:|------------:|--------:|---------:|--------------:|\n");
+  std::printf(
+      "| D | nodes | path | floor | contract | multilinear | hermite | contract/floor | ml/floor | "
+      "hermite/floor | ml/contract | hermite/contract |\n");
+  std::printf("|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
   run<2>(opt, 1000);
   run<3>(opt, 100);
   run<4>(opt, 32);

@@ -13,6 +13,7 @@
 #include <string>
 #include <utility>
 
+#include "csef/runtime/detail/cell_location.hpp"
 #include "csef/runtime/detail/hermite_kernel.hpp"
 #include "csef/runtime/detail/linear_kernel.hpp"
 #include "csef/runtime/grid.hpp"
@@ -78,13 +79,8 @@ Result<Grid<D>> Grid<D>::create(const std::array<Axis, D>& axes, std::vector<flo
 template <int D>
 template <bool kHermite>
 [[gnu::always_inline]] inline Sample<D> Grid<D>::evaluate(const Point& q) const noexcept {
-  // One test per axis covers out of bounds and NaN (which fails both comparisons), and an
-  // empty grid (inverted box). Combined without branches; one well-predicted branch.
-  int outside = 0;
-  for (int k = 0; k < D; ++k) {
-    outside |= static_cast<int>(!(q[k] >= box_.lo[k])) | static_cast<int>(!(q[k] <= box_.hi[k]));
-  }
-  if (outside != 0) [[unlikely]] {
+  // One test per axis covers out of bounds and NaN, and an empty grid (inverted box).
+  if (detail::outside_box<D>(q.data(), box_.lo.data(), box_.hi.data())) [[unlikely]] {
     return evaluate_outside<kHermite>(q);
   }
   return interior<kHermite>(q);
@@ -94,17 +90,10 @@ template <bool kHermite>
 template <int D>
 template <bool kHermite>
 [[gnu::always_inline]] inline Sample<D> Grid<D>::interior(const Point& q) const noexcept {
-  // Cell index floor((q - min) / h) clamped to [0, count - 2], local t in [0, 1]. q >= min,
-  // so x >= 0 and truncation is floor; the min() on x only absorbs the last ulp at q = max.
-  std::size_t node = 0;
   std::array<double, D> t;
-  for (int k = 0; k < D; ++k) {
-    const double x = std::min((q[k] - box_.lo[k]) * inv_spacing_[k], x_max_[k]);
-    const int i = std::min(static_cast<int>(x), last_cell_[k]);
-    t[k] = x - static_cast<double>(i);
-    // The last axis is contiguous (stride 1): no multiply for it.
-    node += k == D - 1 ? static_cast<std::size_t>(i) : static_cast<std::size_t>(i) * strides_[k];
-  }
+  const std::size_t node =
+      detail::locate_cell<D>(q.data(), box_.lo.data(), inv_spacing_.data(), x_max_.data(),
+                             last_cell_.data(), strides_.data(), t.data());
 
   Sample<D> s;
   s.status = Status::Ok;
