@@ -13,6 +13,8 @@
 
 #include "cli_harness.hpp"
 #include "csef/formats/hdf5_io.hpp"
+#include "csef/verify/region_verify.hpp"
+#include "csef/verify/tsef_verify.hpp"
 #include "hdf5_attribute.hpp"
 
 using namespace csef;
@@ -98,4 +100,102 @@ TEST_CASE("verify passes a lossy file within its stated bound and fails a damage
   INFO(failed.out << failed.err);
   CHECK(failed.code == 1);
   CHECK(failed.out.find("FAIL") != std::string::npos);
+}
+
+TEST_CASE("verify allows a lossy TSEF's quantize_error on its values, not more", "[cli][lossy]") {
+  // e = 0.005 rad, five times the brute-force tolerance (1e-3): stored values move by up to
+  // s / 2 = 0.0039 rad (s = 2^floor(log2(2 e)) = 1/128), which the lossless tolerance alone
+  // fails and tolerance + e holds.
+  const auto dir = test::scratch_dir("lossy_tsef");
+  std::ifstream in(test::source_path("configs/paper_2dof_tsef.ini"));
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string config = text.str();
+  const std::size_t file_key = config.find("file = paper_2dof_tsef.h5");
+  REQUIRE(file_key != std::string::npos);
+  config.replace(file_key, std::string("file = paper_2dof_tsef.h5").size(),
+                 "quantize_error = 0.005");
+  const std::string lossy = (dir / "lossy.h5").string();
+  auto bake =
+      test::csef_run({"bake", test::write_text(dir / "t.ini", config), "--out", lossy, "-q"});
+  INFO(bake.err);
+  REQUIRE(bake.code == 0);
+  auto verify = test::csef_run({"verify", lossy, "--samples", "40"});
+  INFO(verify.out << verify.err);
+  CHECK(verify.code == 0);
+  CHECK(verify.out.find("plus the lossy file's quantize_error 0.005") != std::string::npos);
+
+  auto file = formats::read_field(lossy);
+  REQUIRE(file.ok());
+  verify::TsefVerifyOptions o;
+  o.voxels = 40;
+  auto exact = verify::verify_tsef(file.value(), o);  // as if the file were lossless
+  REQUIRE(exact.ok());
+  CHECK(exact->max_qstar_mismatch > o.tolerance);
+  CHECK_FALSE(exact->passed);
+  o.quantize_error = 0.005;
+  auto allowed = verify::verify_tsef(file.value(), o);
+  REQUIRE(allowed.ok());
+  CHECK(allowed->passed);
+  CHECK(allowed->max_qstar_mismatch <= 0.005 * 0.5 * 1.5625 + 1e-6);  // s / 2 = 0.0039
+  for (double e : {-1.0, static_cast<double>(NAN), static_cast<double>(INFINITY)}) {
+    o.quantize_error = e;
+    auto r = verify::verify_tsef(file.value(), o);
+    REQUIRE(r.ok());
+    CHECK_FALSE(r->passed);
+  }
+}
+
+TEST_CASE(
+    "verify allows a lossy assessor field's quantize_error in every check and still "
+    "finds a pit",
+    "[cli][lossy]") {
+  // The 4-DoF assessor field of 9^4 nodes; e = 0.02 rad moves stored values by up to
+  // s / 2 = 0.0156 rad (s = 1/32): far beyond float rounding, so the lossless checks fail.
+  const auto dir = test::scratch_dir("lossy_assessor");
+  const std::string cfg = test::write_text(
+      dir / "c.ini",
+      "[field]\nmodel = upper_limb4\n[task]\nregion = assessor\ntau = 3.5\nweights = 1, 1, 1, "
+      "2\n[grid]\npoints = 9\n[output]\nquantize_error = 0.02\n");
+  const std::string lossy = (dir / "f.h5").string();
+  auto bake = test::csef_run({"bake", cfg, "--out", lossy, "-q"});
+  INFO(bake.err);
+  REQUIRE(bake.code == 0);
+  auto verify = test::csef_run({"verify", lossy, "--samples", "400"});
+  INFO(verify.out << verify.err);
+  CHECK(verify.code == 0);
+  CHECK(verify.out.find("every check allows the lossy file's quantize_error 0.02 rad") !=
+        std::string::npos);
+
+  auto file = formats::read_field(lossy);
+  REQUIRE(file.ok());
+  verify::RegionVerifyOptions o;
+  o.nodes = 400;
+  auto exact = verify::verify_assessor_field(file.value(), o);  // as if it were lossless
+  REQUIRE(exact.ok());
+  CHECK_FALSE(exact->passed);
+  CHECK(exact->set_mismatch > 0);
+  o.quantize_error = 0.02;
+  auto allowed = verify::verify_assessor_field(file.value(), o);
+  REQUIRE(allowed.ok());
+  CHECK(allowed->passed);
+  CHECK(allowed->lipschitz.violations == 0);
+  CHECK(allowed->set_mismatch == 0);
+  CHECK(allowed->inside_mismatch == 0);  // the rounding keeps 0 exactly
+
+  // A pit (the largest value halved) is far beyond e: still caught.
+  auto& v = file->value.data;
+  *std::max_element(v.begin(), v.end()) *= 0.5f;
+  o.nodes = 20000;
+  auto pit = verify::verify_assessor_field(file.value(), o);
+  REQUIRE(pit.ok());
+  CHECK_FALSE(pit->passed);
+  CHECK(pit->lipschitz.violations > 0);
+  for (double e : {-1.0, static_cast<double>(NAN)}) {
+    o.quantize_error = e;
+    o.nodes = 400;
+    auto r = verify::verify_assessor_field(file.value(), o);
+    REQUIRE(r.ok());
+    CHECK_FALSE(r->passed);
+  }
 }

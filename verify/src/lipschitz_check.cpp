@@ -52,7 +52,7 @@ std::vector<Offset> half_offsets(const std::vector<runtime::Axis>& axes,
 LipschitzReport check_lipschitz(const std::vector<runtime::Axis>& axes,
                                 const std::vector<float>& values,
                                 const std::vector<double>& weights, int reach, bool signed_field,
-                                int threads) {
+                                int threads, double value_error) {
   const int d = static_cast<int>(axes.size());
   baker::GridSpec grid{axes};
   std::vector<std::int64_t> stride(static_cast<std::size_t>(d), 1);
@@ -93,7 +93,7 @@ LipschitzReport check_lipschitz(const std::vector<runtime::Axis>& axes,
         const bool across = signed_field && ((fx < 0 && fy > 0) || (fx > 0 && fy < 0));
         const double excess = std::abs(fx - fy) - (across ? cross : 1.0) * o.length;
         ++r.pairs;
-        if (excess > 6e-8 * (std::abs(fx) + std::abs(fy)) || !std::isfinite(excess)) ++r.violations;
+        if (!(excess <= 6e-8 * (std::abs(fx) + std::abs(fy)) + 2.0 * value_error)) ++r.violations;
         if (excess > r.max_excess || !std::isfinite(excess)) {
           r.max_excess = std::isfinite(excess) ? excess : INFINITY;
           r.worst_a = x;

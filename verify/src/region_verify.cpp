@@ -270,7 +270,10 @@ Result<RegionVerifyReport> verify_assessor_field(const formats::FieldFile& file,
   // 2. Lipschitz on every node pair within two cells.
   std::vector<runtime::Axis> axes;
   for (const auto& a : file.axes) axes.push_back(a.axis);
-  r.lipschitz = check_lipschitz(axes, file.value.data, *w, 2, signed_inside, options.threads);
+  // A lossy file's stored values are within e of the baked ones (0 for a lossless file).
+  const double e = options.quantize_error;
+  r.lipschitz = check_lipschitz(axes, file.value.data, *w, 2, signed_inside, options.threads,
+                                std::isfinite(e) && e > 0.0 ? e : 0.0);
 
   // 1. and 3. at random nodes.
   std::mt19937_64 rng(options.seed);
@@ -296,12 +299,12 @@ Result<RegionVerifyReport> verify_assessor_field(const formats::FieldFile& file,
     const double magnitude = in ? -value : value;
     const double e_set = std::abs(magnitude - to_set);
     r.set_max_abs = std::max(r.set_max_abs, e_set);
-    if (!(e_set <= kRounding * to_set + 1e-12)) ++r.set_mismatch;
+    if (!(e_set <= kRounding * to_set + 1e-12 + e)) ++r.set_mismatch;
     const double snapped = nearest(u.data(), in ? out_nodes : in_nodes, d);
-    if (!(magnitude <= snapped * (1 + kRounding))) ++r.above_inside_nodes;
+    if (!(magnitude <= snapped * (1 + kRounding) + e)) ++r.above_inside_nodes;
     const double reference = nearest(u.data(), bf, d);
     const double above = magnitude - reference;
-    const double slack = kRounding * std::max(magnitude, reference) + 1e-12;
+    const double slack = kRounding * std::max(magnitude, reference) + 1e-12 + e;
     if (options.tolerance >= 0
             ? !(std::abs(above) <= options.tolerance)
             : !(above <= r.bound_above + slack && -above <= r.bound_below + slack))
@@ -319,8 +322,9 @@ Result<RegionVerifyReport> verify_assessor_field(const formats::FieldFile& file,
                       : options.tolerance >= 0
                           ? std::isfinite(options.tolerance)
                           : std::isfinite(r.bound_above) && std::isfinite(r.bound_below);
-  r.passed = finite && r.region_mismatch == 0 && r.inside_mismatch == 0 && r.set_mismatch == 0 &&
-             r.above_inside_nodes == 0 && r.lipschitz.violations == 0;
+  r.passed = finite && std::isfinite(e) && e >= 0.0 && r.region_mismatch == 0 &&
+             r.inside_mismatch == 0 && r.set_mismatch == 0 && r.above_inside_nodes == 0 &&
+             r.lipschitz.violations == 0;
   return r;
 }
 

@@ -34,7 +34,8 @@ Result<TsefVerifyReport> verify_tsef(const formats::FieldFile& file, const TsefV
   };
   const int dim = static_cast<int>(file.axes.size()), dof = def->dof();
   std::vector<std::uint64_t> stride(static_cast<std::size_t>(dim), 1);
-  for (int a = dim - 2; a >= 0; --a) stride[a] = stride[a + 1] * static_cast<std::uint64_t>(file.axes[a + 1].axis.count);
+  for (int a = dim - 2; a >= 0; --a)
+    stride[a] = stride[a + 1] * static_cast<std::uint64_t>(file.axes[a + 1].axis.count);
   std::mt19937_64 rng(o.seed);
   std::uniform_int_distribution<std::size_t> pick(0, reachable.size() - 1);
   TsefVerifyReport r;
@@ -43,12 +44,14 @@ Result<TsefVerifyReport> verify_tsef(const formats::FieldFile& file, const TsefV
     const std::uint64_t i = reachable[pick(rng)];
     fields::TaskVector p(dim);
     for (int a = 0; a < dim; ++a)
-      p[a] = file.axes[a].axis.node(static_cast<int>((i / stride[a]) % static_cast<std::uint64_t>(file.axes[a].axis.count)));
+      p[a] = file.axes[a].axis.node(
+          static_cast<int>((i / stride[a]) % static_cast<std::uint64_t>(file.axes[a].axis.count)));
     Eigen::VectorXd q(dof);
     for (int j = 0; j < dof; ++j) q[j] = q_star->data[i * static_cast<std::uint64_t>(dof) + j];
     r.max_fk_error = std::max(r.max_fk_error, (fk(q) - (p - def->p0).cast<double>()).norm());
     for (int j = 0; j < dof; ++j)
-      r.max_limit_excess = std::max({r.max_limit_excess, def->info().lower[j] - q[j], q[j] - def->info().upper[j]});
+      r.max_limit_excess =
+          std::max({r.max_limit_excess, def->info().lower[j] - q[j], q[j] - def->info().upper[j]});
     r.max_qstar_mismatch =
         std::max(r.max_qstar_mismatch, std::abs(fe(q) - static_cast<double>(file.value.data[i])));
     BruteForceOptions bo;
@@ -66,7 +69,11 @@ Result<TsefVerifyReport> verify_tsef(const formats::FieldFile& file, const TsefV
   // q* is stored as float32: 2^-24 relative on each angle moves the hand by ~1e-7 m.
   // Global: never above the brute force. Feasible: the value is f_e of a stored q* that
   // reaches p within the limits, so being below the brute force only means it stalled.
-  r.passed = std::isfinite(o.tolerance) && r.max_above <= o.tolerance && r.max_qstar_mismatch <= o.tolerance && r.max_fk_error < 1e-5 &&
+  // A lossy file's values are within quantize_error of the baked ones; q* is exact.
+  const double e = o.quantize_error;
+  const double value_tolerance = o.tolerance + e;
+  r.passed = std::isfinite(value_tolerance) && e >= 0.0 && r.max_above <= value_tolerance &&
+             r.max_qstar_mismatch <= value_tolerance && r.max_fk_error < 1e-5 &&
              r.max_limit_excess <= 1e-6 && r.brute_missed * 10 <= r.voxels;
   return r;
 }

@@ -67,11 +67,19 @@ int run_verify(const Args& args, std::ostream& out, std::ostream& err) {
   const std::string path = p.vm["file"].as<std::string>();
   Result<formats::FieldFile> file = load_field(path);
   if (!file) return err << "csef verify: " << file.error() << "\n", kExitBadInput;
+  // A lossy file (docs/formats.md, "Lossy mode") states its bound on |stored - baked|; the
+  // checks of every kind allow it on the stored values.
+  if (const formats::Attribute* q = file->find_attribute("quantize_error")) {
+    const double* e = std::get_if<double>(&q->value);
+    options.quantize_error = e ? *e : NAN;
+  }
+  const bool lossy = options.quantize_error != 0.0;
   if (file->kind == "tsef") {
     TsefVerifyOptions to;
     to.voxels = std::min<std::uint64_t>(options.samples, 60);
     to.seed = options.seed;
     if (options.tolerance >= 0) to.tolerance = options.tolerance;
+    to.quantize_error = options.quantize_error;
     Result<TsefVerifyReport> r = verify_tsef(file.value(), to);
     if (!r) return err << "csef verify: " << path << ": " << r.error() << "\n", kExitBadInput;
     out << std::setprecision(4);
@@ -84,8 +92,9 @@ int run_verify(const Args& args, std::ostream& out, std::ostream& err) {
         << "solution at " << r->brute_missed << "\n"
         << "  stored q*: max |FK(q*) - p| " << r->max_fk_error << " m, max joint-limit excess "
         << r->max_limit_excess << " rad, max |F_e - f_e(q*)| " << r->max_qstar_mismatch << " rad\n"
-        << "  tolerance " << to.tolerance << " rad\n"
-        << (r->passed ? "PASS" : "FAIL") << "\n";
+        << "  tolerance " << to.tolerance << " rad";
+    if (lossy) out << ", on the values plus the lossy file's quantize_error " << to.quantize_error;
+    out << "\n" << (r->passed ? "PASS" : "FAIL") << "\n";
     return r->passed ? kExitOk : kExitCheckFailed;
   }
   if (file->kind != "csef")
@@ -98,6 +107,7 @@ int run_verify(const Args& args, std::ostream& out, std::ostream& err) {
     ro.nodes = std::min<std::uint64_t>(options.samples, 2000);
     ro.seed = options.seed;
     ro.tolerance = options.tolerance;
+    ro.quantize_error = options.quantize_error;
     Result<RegionVerifyReport> r = verify_assessor_field(file.value(), ro);
     if (!r) return err << "csef verify: " << path << ": " << r.error() << "\n", kExitBadInput;
     out << std::setprecision(4);
@@ -133,6 +143,9 @@ int run_verify(const Args& args, std::ostream& out, std::ostream& err) {
       out << "  bounds: above " << r->bound_above << " rad (reference crossings to S), below "
           << r->bound_below << " rad (crossing shift on its edge; a priori <= " << r->a_max
           << ", cell diagonal " << r->delta << ")\n";
+    if (lossy)
+      out << "  every check allows the lossy file's quantize_error " << ro.quantize_error
+          << " rad on each stored value\n";
     out << (r->passed ? "PASS" : "FAIL") << "\n";
     return r->passed ? kExitOk : kExitCheckFailed;
   }
@@ -141,11 +154,6 @@ int run_verify(const Args& args, std::ostream& out, std::ostream& err) {
   Result<runtime::AnyGrid> grid = formats::to_runtime_grid(file.value());
   if (!grid) return err << "csef verify: " << path << ": " << grid.error() << "\n", kExitBadInput;
 
-  // A lossy file (docs/formats.md, "Lossy mode") states its bound on |stored - baked|.
-  if (const formats::Attribute* q = file->find_attribute("quantize_error")) {
-    const double* e = std::get_if<double>(&q->value);
-    options.quantize_error = e ? *e : NAN;
-  }
   const VerifyReport r = verify_csef(field.value(), grid.value(), options);
   out << std::setprecision(4);
   out << "verify " << path << " against the analytic CSEF from its metadata\n";

@@ -23,8 +23,10 @@ struct LipschitzReport {
 
 /// Checks every pair of nodes within `reach` cells of each other on every axis (offsets in
 /// {-reach..reach}^D, each unordered pair once): |f(x) - f(y)| <= L ||W (x - y)|| + slack,
-/// slack = 6e-8 (|f(x)| + |f(y)|), the float32 rounding of the two stored values (2^-24
-/// relative each) plus a margin for the double arithmetic that computed them.
+/// slack = 6e-8 (|f(x)| + |f(y)|) + 2 value_error: the float32 rounding of the two stored
+/// values (2^-24 relative each) plus a margin for the double arithmetic that computed them,
+/// and, for a lossy file, its bound on |stored - baked| for each of the two (weighted rad;
+/// 0 for a lossless file).
 /// L = 1, except for pairs of a signed field on opposite sides (f(x) < 0 < f(y)), where
 /// L = sqrt 2: the signed distance to a sampled boundary is 1-Lipschitz on each side and
 /// sqrt(2)-Lipschitz across it (docs/distance_transform.md).
@@ -35,6 +37,6 @@ struct LipschitzReport {
 LipschitzReport check_lipschitz(const std::vector<runtime::Axis>& axes,
                                 const std::vector<float>& values,
                                 const std::vector<double>& weights, int reach, bool signed_field,
-                                int threads);
+                                int threads, double value_error = 0.0);
 
 }  // namespace csef::verify

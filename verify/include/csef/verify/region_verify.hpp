@@ -25,6 +25,12 @@ struct RegionVerifyOptions {
   std::uint64_t seed = 1;
   double tolerance = -1.0;  ///< check 3: max |error| (rad); < 0: the derived bound
   int threads = 0;          ///< for sampling the region and the Lipschitz check
+  /// A lossy file's bound on |stored - baked| (weighted rad; its root attribute
+  /// quantize_error, 0 for a lossless file, docs/formats.md "Lossy mode"). Every check allows
+  /// it on each stored value it reads: checks 1 and 3 once, a Lipschitz pair twice. A node
+  /// inside Omega still has to hold exactly 0 (the rounding keeps 0). Not finite or < 0:
+  /// never passes.
+  double quantize_error = 0.0;
 };
 
 struct RegionVerifyReport {
