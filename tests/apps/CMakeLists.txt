@@ -1,6 +1,8 @@
 csef_add_test(cli_tests SOURCES test_parse.cpp test_config.cpp test_commands.cpp test_assessor.cpp test_tsef_cli.cpp
-  test_lossy_cli.cpp LIBS csef_cli)
+  test_lossy_cli.cpp test_hdf5_image.cpp LIBS csef_cli)
 add_dependencies(cli_tests csef)  # a case runs the tool as a child process
+# test_hdf5_image.cpp calls the in-memory HDF5 writer of apps/cli/src.
+target_include_directories(cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/apps/cli/src)
 csef_add_test(plan_cli_tests SOURCES test_plan_cli.cpp LIBS csef_cli)
 csef_add_test(hardening_cli_tests
   SOURCES test_hardening.cpp test_hardening_outputs.cpp test_hardening_memory.cpp LIBS csef_cli)

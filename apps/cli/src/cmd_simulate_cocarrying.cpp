@@ -55,8 +55,7 @@ Result<void> write_cocarrying_log(const std::string& path, const sim::Cocarrying
       [&](hid_t f) {
         bool ok = true;
         for (int i = 0; i < 2 && ok; ++i) {
-          const hid_t g =
-              H5Gcreate2(f, i == 0 ? "left" : "right", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+          const hid_t g = create_group(f, i == 0 ? "left" : "right");
           ok = write_trial_log(g, r.arm[static_cast<std::size_t>(i)].log, LogFrame::World);
           if (g >= 0) ok = H5Gclose(g) >= 0 && ok;
         }

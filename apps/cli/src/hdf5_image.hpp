@@ -14,7 +14,9 @@
 namespace csef::cli {
 
 /// Creates an empty in-memory file, lets `fill` write into it (true when all it wrote
-/// succeeded) and returns the finished file's bytes. HDF5 prints nothing meanwhile. Errors
+/// succeeded) and returns the finished file's bytes. The file records no object times (nor
+/// do the datasets and groups made with the functions below), so the same content gives the
+/// same bytes. HDF5 prints nothing meanwhile. Errors
 /// (one line, naming `what`): the file cannot be created, `fill` failed, the image cannot
 /// be taken.
 Result<std::string> build_hdf5_image(const std::function<bool(hid_t file)>& fill,
@@ -25,5 +27,11 @@ Result<std::string> build_hdf5_image(const std::function<bool(hid_t file)>& fill
 /// False when HDF5 refuses any of it.
 bool write_double_dataset(hid_t loc, const char* name, const double* data, hsize_t rows,
                           hsize_t cols, const char* units, const char* long_name);
+
+/// A one-dimensional dataset of n ints under `loc` (n may be 0). False when HDF5 refuses.
+bool write_int_dataset(hid_t loc, const char* name, const int* data, hsize_t n);
+
+/// A new group `name` under `loc`, or < 0 when HDF5 refuses; the caller closes it.
+hid_t create_group(hid_t loc, const char* name);
 
 }  // namespace csef::cli

@@ -87,10 +87,8 @@ Result<void> write_path_hdf5(metadata::ProductFiles& files, const std::string& p
             write_double_dataset(f, "f_e", plan.f_e.data(), n, 1, "rad",
                                  "ergonomic field along the path (the planner's field)");
         if (!ok) return false;
-        std::vector<int> jumps = plan.branch_jumps;
-        const hsize_t dims[1] = {static_cast<hsize_t>(jumps.size())};
-        if (jumps.empty()) jumps.push_back(0);  // a valid pointer for an empty dataset
-        return H5LTmake_dataset_int(f, "branch_jumps", 1, dims, jumps.data()) >= 0 &&
+        return write_int_dataset(f, "branch_jumps", plan.branch_jumps.data(),
+                                 static_cast<hsize_t>(plan.branch_jumps.size())) &&
                H5LTset_attribute_string(f, "/", "planner", plan.planner.c_str()) >= 0 &&
                H5LTset_attribute_string(f, "/", "status", planner::to_string(plan.status)) >= 0 &&
                H5LTset_attribute_string(f, "/", "message", plan.message.c_str()) >= 0;
