@@ -2,6 +2,8 @@
 
 #include <boost/program_options/errors.hpp>
 
+#include "csef/config/text_file.hpp"
+
 namespace csef::config {
 namespace po = boost::program_options;
 namespace {
@@ -21,14 +23,16 @@ std::string escape_percent(const std::string& text) {
 }
 
 // A copy of the error whose substitutions (the user's text: option names, tokens, lines,
-// values) are escaped and cut; Boost's templates and defaults are its own and stay.
+// values) are cut, made printable and escaped; Boost's templates and defaults stay.
 class EscapedError : public po::error_with_option_name {
  public:
   explicit EscapedError(const po::error_with_option_name& e) : po::error_with_option_name(e) {
     for (auto& entry : m_substitutions) {
-      std::string shown = escape_percent(entry.second);
       constexpr std::size_t kShown = 64;
-      if (shown.size() > kShown) shown = shown.substr(0, kShown) + "...";
+      const std::string_view text = entry.second;
+      const std::size_t n = cut_for_error(text, kShown);
+      std::string shown = escape_percent(printable_for_error(text.substr(0, n)));
+      if (n < text.size()) shown += "...";
       entry.second = std::move(shown);
     }
   }

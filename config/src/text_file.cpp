@@ -56,8 +56,43 @@ Result<std::vector<std::pair<std::string, std::string>>> read_config_entries(
 
 std::string quote_for_error(const std::string& text) {
   constexpr std::size_t kShown = 64;
-  if (text.size() <= kShown) return "'" + text + "'";
-  return "'" + text.substr(0, kShown) + "...' (" + std::to_string(text.size()) + " characters)";
+  if (text.size() <= kShown) return "'" + printable_for_error(text) + "'";
+  const std::string_view shown(text.data(), cut_for_error(text, kShown));
+  return "'" + printable_for_error(shown) + "...' (" + std::to_string(text.size()) + " characters)";
+}
+
+std::string printable_for_error(std::string_view text) {
+  std::string out;
+  out.reserve(text.size());
+  for (const char c : text) {
+    const auto byte = static_cast<unsigned char>(c);
+    if (byte >= 0x20 && byte != 0x7f) {
+      out += c;
+    } else if (c == '\t') {
+      out += "\\t";
+    } else if (c == '\n') {
+      out += "\\n";
+    } else if (c == '\r') {
+      out += "\\r";
+    } else {
+      constexpr char kHex[] = "0123456789abcdef";
+      out += "\\x";
+      out += kHex[byte >> 4];
+      out += kHex[byte & 0xf];
+    }
+  }
+  return out;
+}
+
+std::size_t cut_for_error(std::string_view text, std::size_t max) {
+  if (text.size() <= max) return text.size();
+  std::size_t n = max;
+  // A continuation byte (10xxxxxx) at the cut belongs to a character that starts before it,
+  // at most 3 bytes before (UTF-8 characters are 4 bytes at most; anything else is not UTF-8
+  // and is cut where it is).
+  for (int k = 0; k < 3 && n > 0 && (static_cast<unsigned char>(text[n]) & 0xc0) == 0x80; ++k) --n;
+  if ((static_cast<unsigned char>(text[n]) & 0xc0) == 0x80) n = max;
+  return n;
 }
 
 }  // namespace csef::config

@@ -51,7 +51,8 @@ TEST_CASE("config: a good minimal config, one count applies to every axis") {
 TEST_CASE("config: every bad input names the key and the value") {
   CHECK(config_error(kGood + "[grid]\nbogus = 1\n") == "unknown key 'grid.bogus'");
   CHECK(config_error("[nosuch]\nkey = 1\n") == "unknown key 'nosuch.key'");
-  CHECK(config_error(kGood + "[task]\nepsilon = 0.2\n") == "key 'task.epsilon' given more than once");
+  CHECK(config_error(kGood + "[task]\nepsilon = 0.2\n") ==
+        "key 'task.epsilon' given more than once");
   std::string bad = kGood;
   bad.replace(bad.find("epsilon = 0.5"), 13, "epsilon = abc");
   CHECK(config_error(bad) == "task.epsilon = 'abc': 'abc' is not a number");
@@ -63,7 +64,8 @@ TEST_CASE("config: every bad input names the key and the value") {
   CHECK(config_error(bad) == "task.weights = '1, -1': weights must be positive");
   bad = kGood;
   bad.replace(bad.find("model = planar2"), 15, "model = octopus");
-  CHECK(config_error(bad) == "field.model = 'octopus': unknown model (expected planar2 or upper_limb4)");
+  CHECK(config_error(bad) ==
+        "field.model = 'octopus': unknown model (expected planar2 or upper_limb4)");
   bad = kGood;
   bad.replace(bad.find("points = 11"), 11, "points = 1");
   CHECK(config_error(bad) == "grid.points = '1': '1' is out of range [2, 1048576]");
@@ -73,11 +75,14 @@ TEST_CASE("config: every bad input names the key and the value") {
   CHECK(config_error("[task]\nregion = ball\n") == "missing field.model (planar2 or upper_limb4)");
   bad = kGood;
   bad.replace(bad.find("region = ball"), 13, "region = blob");
-  CHECK(config_error(bad) == "task.region = 'blob': unknown region (expected point, ball, box or assessor)");
-  CHECK(config_error(kGood + "[subject]\narm = middle\n") == "subject.arm = 'middle': expected right, left or both");
+  CHECK(config_error(bad) ==
+        "task.region = 'blob': unknown region (expected point, ball, box or assessor)");
+  CHECK(config_error(kGood + "[subject]\narm = middle\n") ==
+        "subject.arm = 'middle': expected right, left or both");
   CHECK(config_error(kGood + "[subject]\nlower = 0, 0\nupper = 1, -1\n") ==
         "subject joint limits: joint 2 needs lower < upper");
-  CHECK(config_error(kGood + "[field]\nsigned = perhaps\n") == "field.signed = 'perhaps': 'perhaps' is not true or false");
+  CHECK(config_error(kGood + "[field]\nsigned = perhaps\n") ==
+        "field.signed = 'perhaps': 'perhaps' is not true or false");
 }
 
 TEST_CASE("config: a missing file is one line") {
@@ -107,6 +112,28 @@ TEST_CASE("config: text that looks like a message placeholder is quoted, not exp
                                "'%25canonical_option%25'");
   const test::Run r = test::csef_run({"bake", "--%canonical_option%"});
   CHECK(r.code != 0);
-  CHECK(r.err == "csef bake: unrecognised option '--%25canonical_option%25' (see csef bake --help)\n");
+  CHECK(r.err ==
+        "csef bake: unrecognised option '--%25canonical_option%25' (see csef bake --help)\n");
   ::alarm(0);
+}
+
+// An error quotes the user's text, and a quoted control byte (an escape sequence, a bell, a
+// carriage return) would garble or hide the line it is on: they are shown as \xNN, \t, \r.
+TEST_CASE("config: control bytes in quoted text are shown escaped, cuts keep UTF-8 whole") {
+  CHECK(config_error("[field]\nkind = csef\n\x1b[31mred\x07\n") ==
+        "the options configuration file contains an invalid line '\\x1b[31mred\\x07'");
+  // (A line's final \r is a CRLF line end and is dropped before this.)
+  CHECK(config_error(kGood + "[field]\nsigned = yes\x7f\x01\r\n") ==
+        "field.signed = 'yes\\x7f\\x01': 'yes\\x7f\\x01' is not true or false");
+  CHECK(config::quote_for_error("a\tb\nc") == "'a\\tb\\nc'");
+  CHECK(config::printable_for_error(std::string("\0z", 2)) == "\\x00z");
+  CHECK(config::printable_for_error("r\xc3\xa9sum\xc3\xa9") ==
+        "r\xc3\xa9sum\xc3\xa9");  // UTF-8 stays
+  // "x" then 40 two-byte characters: byte 64 is the second byte of one, so the cut is at 63.
+  std::string accents = "x";
+  for (int i = 0; i < 40; ++i) accents += "\xc3\xa9";
+  CHECK(config::cut_for_error(accents, 64) == 63);
+  CHECK(config::quote_for_error(accents) == "'" + accents.substr(0, 63) + "...' (81 characters)");
+  CHECK(config::cut_for_error(std::string(70, '\x80'), 64) == 64);  // not UTF-8: cut as it is
+  CHECK(config::cut_for_error("short", 64) == 5);
 }

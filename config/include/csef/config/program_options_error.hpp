@@ -15,8 +15,9 @@ class error;
 
 namespace csef::config {
 
-/// e.what(), with every '%' of the quoted user text written as "%25" (so that no placeholder
-/// can appear in it) and each quoted text cut to 64 characters plus "...". Never blocks.
+/// e.what(), with each quoted user text cut to 64 bytes plus "..." (never inside a UTF-8
+/// character), its control bytes written as \t, \n, \r or \xNN (printable_for_error) and
+/// every '%' as "%25" (so that no placeholder can appear in it). Never blocks.
 std::string program_options_message(const boost::program_options::error& e);
 
 }  // namespace csef::config

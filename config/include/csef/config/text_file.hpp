@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -28,8 +29,18 @@ Result<std::string> read_config_text(const std::string& path);
 Result<std::vector<std::pair<std::string, std::string>>> read_config_entries(
     const std::string& path);
 
-/// `text` between single quotes, cut to its first 64 characters plus "... (N characters)"
-/// when longer, so that an error never echoes a huge input.
+/// `text` between single quotes, cut to its first 64 bytes (never inside a UTF-8 character)
+/// plus "... (N characters)" when longer, and made printable (printable_for_error), so that an
+/// error is one readable line whatever the input.
 std::string quote_for_error(const std::string& text);
+
+/// `text` with every control byte (below 0x20, and 0x7f) written as \t, \n, \r or \xNN;
+/// every other byte (UTF-8 included) as it is. An error that echoes user text then cannot
+/// break its line, ring the terminal or move the cursor.
+std::string printable_for_error(std::string_view text);
+
+/// The length of `text`'s first `max` bytes, less the bytes of a UTF-8 character that the
+/// cut would split.
+std::size_t cut_for_error(std::string_view text, std::size_t max);
 
 }  // namespace csef::config
