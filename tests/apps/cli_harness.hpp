@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include <catch2/catch.hpp>
+
 #include "csef/cli/commands.hpp"
 
 namespace csef::test {
@@ -76,6 +78,17 @@ inline int line_count(const std::string& s) {
   int n = 0;
   for (char c : s) n += c == '\n';
   return n;
+}
+
+/// What a command that refuses its input must show: exit 2, one line on stderr holding
+/// `message`, and its output `out` not created.
+inline void check_refused(const Run& r, const std::string& message,
+                          const std::filesystem::path& out) {
+  INFO(r.err);
+  CHECK(r.code == 2);
+  CHECK(line_count(r.err) == 1);
+  CHECK(r.err.find(message) != std::string::npos);
+  CHECK_FALSE(std::filesystem::exists(out));
 }
 
 }  // namespace csef::test

@@ -73,24 +73,18 @@ TEST_CASE("Bad co-carrying configs: one line, exit 2, nothing written", "[sim][c
   };
   for (const auto& [extra, message] : cases) {
     const auto out = dir / "out";
-    const test::Run r = test::csef_run(
-        {"simulate", cocarry_config(dir, extra), "--out", out.string(), "--no-figures"});
-    INFO(extra << " -> " << r.err);
-    CHECK(r.code == 2);
-    CHECK(test::line_count(r.err) == 1);
-    CHECK(r.err.find(message) != std::string::npos);
-    CHECK_FALSE(std::filesystem::exists(out));
+    INFO(extra);
+    test::check_refused(test::csef_run({"simulate", cocarry_config(dir, extra), "--out",
+                                        out.string(), "--no-figures"}),
+                        message, out);
   }
   // A single-arm bake config: co-carrying needs one field per arm.
   const std::string single = test::write_text(
       dir / "single.ini", "[simulation]\nscenario = cocarrying\n[subject.S1]\nfield = " +
                               test::source_path("configs/s1_guidance.ini") +
                               "\n[object.A]\nwidth = 0.4\n[start.a]\ncenter = 0.3, 0, -0.3\n");
-  const test::Run r = test::csef_run({"simulate", single, "--out", (dir / "o2").string()});
-  CHECK(r.code == 2);
-  CHECK(test::line_count(r.err) == 1);
-  CHECK(r.err.find("co-carrying needs arm = both") != std::string::npos);
-  CHECK_FALSE(std::filesystem::exists(dir / "o2"));
+  test::check_refused(test::csef_run({"simulate", single, "--out", (dir / "o2").string()}),
+                      "co-carrying needs arm = both", dir / "o2");
 }
 
 TEST_CASE("The shared simulation keys read alike in both scenarios", "[sim][cli][cocarrying]") {

@@ -75,13 +75,8 @@ TEST_CASE("Bad simulation configs: one line, exit 2, nothing written", "[sim][cl
   };
   for (const auto& [extra, message] : cases) {
     const auto out = dir / "out";
-    const test::Run r =
-        test::csef_run({"simulate", tiny_config(dir, extra), "--out", out.string()});
-    INFO(r.err);
-    CHECK(r.code == 2);
-    CHECK(test::line_count(r.err) == 1);
-    CHECK(r.err.find(message) != std::string::npos);
-    CHECK_FALSE(std::filesystem::exists(out));
+    test::check_refused(
+        test::csef_run({"simulate", tiny_config(dir, extra), "--out", out.string()}), message, out);
   }
   const test::Run missing = test::csef_run({"simulate", (dir / "none.ini").string(), "--out", "x"});
   CHECK(missing.code == 2);
