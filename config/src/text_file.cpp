@@ -58,7 +58,7 @@ std::string quote_for_error(const std::string& text) {
   constexpr std::size_t kShown = 64;
   if (text.size() <= kShown) return "'" + printable_for_error(text) + "'";
   const std::string_view shown(text.data(), cut_for_error(text, kShown));
-  return "'" + printable_for_error(shown) + "...' (" + std::to_string(text.size()) + " characters)";
+  return "'" + printable_for_error(shown) + "...' (" + std::to_string(text.size()) + " bytes)";
 }
 
 std::string printable_for_error(std::string_view text) {

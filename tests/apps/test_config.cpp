@@ -133,7 +133,7 @@ TEST_CASE("config: control bytes in quoted text are shown escaped, cuts keep UTF
   std::string accents = "x";
   for (int i = 0; i < 40; ++i) accents += "\xc3\xa9";
   CHECK(config::cut_for_error(accents, 64) == 63);
-  CHECK(config::quote_for_error(accents) == "'" + accents.substr(0, 63) + "...' (81 characters)");
+  CHECK(config::quote_for_error(accents) == "'" + accents.substr(0, 63) + "...' (81 bytes)");
   CHECK(config::cut_for_error(std::string(70, '\x80'), 64) == 64);  // not UTF-8: cut as it is
   CHECK(config::cut_for_error("short", 64) == 5);
 }

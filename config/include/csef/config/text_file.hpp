@@ -30,7 +30,7 @@ Result<std::vector<std::pair<std::string, std::string>>> read_config_entries(
     const std::string& path);
 
 /// `text` between single quotes, cut to its first 64 bytes (never inside a UTF-8 character)
-/// plus "... (N characters)" when longer, and made printable (printable_for_error), so that an
+/// plus "... (N bytes)" when longer, and made printable (printable_for_error), so that an
 /// error is one readable line whatever the input.
 std::string quote_for_error(const std::string& text);
 
