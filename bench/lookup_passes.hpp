@@ -13,33 +13,25 @@
 
 namespace csef::bench {
 
-// The floor: the least any lookup of this grid must do. Per axis the cell index, truncated
-// (the queries are in the box, so x >= 0) and clamped to the last cell in integers (q = max
-// would otherwise read past the grid); then the 2^D corner floats loaded and summed in float,
-// their offsets folded from the strides at compile time. No double conversion of the node
-// data, no interpolation weights, no gradient, no bounds or NaN test.
+// The 2^D corner floats of a cell summed in float, their offsets folded from the strides at
+// compile time: the loads both floors below make, and nothing else.
 template <int D>
-class LeanFloor {
+class CornerSum {
  public:
-  explicit LeanFloor(const runtime::Grid<D>& grid) : values_(grid.values().data()) {
+  explicit CornerSum(const runtime::Grid<D>& grid) : values_(grid.values().data()) {
     std::size_t stride = 1;
     for (int k = D - 1; k >= 0; --k) {
-      const runtime::Axis& a = grid.axes()[k];
-      min_[k] = a.min;
-      inv_h_[k] = 1.0 / a.spacing();
-      last_[k] = a.count - 2;
       stride_[k] = stride;
-      stride *= static_cast<std::size_t>(a.count);
+      stride *= static_cast<std::size_t>(grid.axes()[k].count);
     }
   }
 
-  [[gnu::always_inline]] double operator()(const double* q) const noexcept {
-    std::size_t node = 0;
-    for (int k = 0; k < D; ++k) {
-      const int i = static_cast<int>((q[k] - min_[k]) * inv_h_[k]);
-      node += static_cast<std::size_t>(i < last_[k] ? i : last_[k]) * stride_[k];
-    }
-    return static_cast<double>(corners<0>(values_ + node));
+  /// Node strides per axis (stride[D-1] == 1).
+  const std::size_t* strides() const noexcept { return stride_.data(); }
+
+  /// The sum of the corners of the cell whose first corner is node `node`.
+  [[gnu::always_inline]] float operator()(std::size_t node) const noexcept {
+    return corners<0>(values_ + node);
   }
 
  private:
@@ -53,9 +45,38 @@ class LeanFloor {
   }
 
   const float* values_;
+  std::array<std::size_t, D> stride_{};
+};
+
+// The floor: the least any lookup of this grid must do. Per axis the cell index, truncated
+// (the queries are in the box, so x >= 0) and clamped to the last cell in integers (q = max
+// would otherwise read past the grid); then the corner sum. No double conversion of the node
+// data, no interpolation weights, no gradient, no bounds or NaN test.
+template <int D>
+class LeanFloor {
+ public:
+  explicit LeanFloor(const runtime::Grid<D>& grid) : sum_(grid) {
+    for (int k = 0; k < D; ++k) {
+      const runtime::Axis& a = grid.axes()[k];
+      min_[k] = a.min;
+      inv_h_[k] = 1.0 / a.spacing();
+      last_[k] = a.count - 2;
+    }
+  }
+
+  [[gnu::always_inline]] double operator()(const double* q) const noexcept {
+    std::size_t node = 0;
+    for (int k = 0; k < D; ++k) {
+      const int i = static_cast<int>((q[k] - min_[k]) * inv_h_[k]);
+      node += static_cast<std::size_t>(i < last_[k] ? i : last_[k]) * sum_.strides()[k];
+    }
+    return static_cast<double>(sum_(node));
+  }
+
+ private:
+  CornerSum<D> sum_;
   std::array<double, D> min_{}, inv_h_{};
   std::array<int, D> last_{};
-  std::array<std::size_t, D> stride_{};
 };
 
 // The contract floor: the lean floor plus what the query contract makes every in-box query
@@ -68,17 +89,14 @@ class LeanFloor {
 template <int D>
 class ContractFloor {
  public:
-  explicit ContractFloor(const runtime::Grid<D>& grid) : values_(grid.values().data()) {
-    std::size_t stride = 1;
-    for (int k = D - 1; k >= 0; --k) {
+  explicit ContractFloor(const runtime::Grid<D>& grid) : sum_(grid) {
+    for (int k = 0; k < D; ++k) {
       const runtime::Axis& a = grid.axes()[k];
       lo_[k] = a.min;
       hi_[k] = a.max;
       inv_h_[k] = 1.0 / a.spacing();
       x_max_[k] = static_cast<double>(a.count - 1);
       last_[k] = a.count - 2;
-      stride_[k] = stride;
-      stride *= static_cast<std::size_t>(a.count);
     }
   }
 
@@ -87,26 +105,16 @@ class ContractFloor {
       return 0.0;
     std::array<double, D> t;
     const std::size_t node = runtime::detail::locate_cell<D>(
-        q, lo_.data(), inv_h_.data(), x_max_.data(), last_.data(), stride_.data(), t.data());
-    double s = static_cast<double>(corners<0>(values_ + node));
+        q, lo_.data(), inv_h_.data(), x_max_.data(), last_.data(), sum_.strides(), t.data());
+    double s = static_cast<double>(sum_(node));
     for (int k = 0; k < D; ++k) s += t[k];
     return s;
   }
 
  private:
-  template <int K>
-  [[gnu::always_inline]] float corners(const float* p) const noexcept {
-    if constexpr (K == D) {
-      return *p;
-    } else {
-      return corners<K + 1>(p) + corners<K + 1>(p + stride_[K]);
-    }
-  }
-
-  const float* values_;
+  CornerSum<D> sum_;
   std::array<double, D> lo_{}, hi_{}, inv_h_{}, x_max_{};
   std::array<int, D> last_{};
-  std::array<std::size_t, D> stride_{};
 };
 
 // Folds one result into the per-query sum (as the floors do), so the loop-carried chain

@@ -21,16 +21,18 @@ using namespace csef;
 
 namespace {
 
-// The paper's 2-DoF config (181 x 181 nodes, gradients) with `extra` lines in [output].
+// The shipped config `source` (default: the paper's 2-DoF CSEF, 181 x 181 nodes, gradients)
+// with `extra` lines in [output] instead of its `file = <source>.h5`.
 std::string lossy_config(const std::filesystem::path& dir, const std::string& name,
-                         const std::string& extra) {
-  std::ifstream in(test::source_path("configs/paper_2dof.ini"));
+                         const std::string& extra, const std::string& source = "paper_2dof") {
+  std::ifstream in(test::source_path("configs/" + source + ".ini"));
   std::stringstream text;
   text << in.rdbuf();
   std::string config = text.str();
-  const std::size_t file_key = config.find("file = paper_2dof.h5");
+  const std::string file_line = "file = " + source + ".h5";
+  const std::size_t file_key = config.find(file_line);
   REQUIRE(file_key != std::string::npos);
-  config.replace(file_key, std::string("file = paper_2dof.h5").size(), extra);
+  config.replace(file_key, file_line.size(), extra);
   return test::write_text(dir / name, config);
 }
 
@@ -107,17 +109,10 @@ TEST_CASE("verify allows a lossy TSEF's quantize_error on its values, not more",
   // s / 2 = 0.0039 rad (s = 2^floor(log2(2 e)) = 1/128), which the lossless tolerance alone
   // fails and tolerance + e holds.
   const auto dir = test::scratch_dir("lossy_tsef");
-  std::ifstream in(test::source_path("configs/paper_2dof_tsef.ini"));
-  std::stringstream text;
-  text << in.rdbuf();
-  std::string config = text.str();
-  const std::size_t file_key = config.find("file = paper_2dof_tsef.h5");
-  REQUIRE(file_key != std::string::npos);
-  config.replace(file_key, std::string("file = paper_2dof_tsef.h5").size(),
-                 "quantize_error = 0.005");
   const std::string lossy = (dir / "lossy.h5").string();
-  auto bake =
-      test::csef_run({"bake", test::write_text(dir / "t.ini", config), "--out", lossy, "-q"});
+  auto bake = test::csef_run(
+      {"bake", lossy_config(dir, "t.ini", "quantize_error = 0.005", "paper_2dof_tsef"), "--out",
+       lossy, "-q"});
   INFO(bake.err);
   REQUIRE(bake.code == 0);
   auto verify = test::csef_run({"verify", lossy, "--samples", "40"});
