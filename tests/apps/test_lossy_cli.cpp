@@ -132,7 +132,9 @@ TEST_CASE("verify allows a lossy TSEF's quantize_error on its values, not more",
   auto allowed = verify::verify_tsef(file.value(), o);
   REQUIRE(allowed.ok());
   CHECK(allowed->passed);
-  CHECK(allowed->max_qstar_mismatch <= 0.005 * 0.5 * 1.5625 + 1e-6);  // s / 2 = 0.0039
+  // The rounding moved each value by at most s / 2 = 1/256; 1e-6 covers the float32 q* (the
+  // lossless file's mismatch is 1.6e-7).
+  CHECK(allowed->max_qstar_mismatch <= 1.0 / 256.0 + 1e-6);
   for (double e : {-1.0, static_cast<double>(NAN), static_cast<double>(INFINITY)}) {
     o.quantize_error = e;
     auto r = verify::verify_tsef(file.value(), o);
