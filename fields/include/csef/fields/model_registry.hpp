@@ -8,6 +8,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <variant>
 
 #include "csef/fields/csef.hpp"
@@ -19,6 +20,22 @@ namespace csef::fields {
 
 /// A model of any registered type: a value, copied freely, visited without allocation.
 using ArmModel = std::variant<PlanarArm2, UpperLimb4>;
+
+/// The one dispatch point on the model set: calls `f(m)` with the model held by `model` as
+/// its own C++ type (a KinematicModel), and returns what `f` returns (the same type for every
+/// model). Algorithms are written once as a generic `f`; nothing else switches on the model.
+template <class F>
+decltype(auto) with_model(const ArmModel& model, F&& f) {
+  return std::visit(std::forward<F>(f), model);
+}
+
+/// The model as the type M when it is one, else nullptr: for the code that is defined for
+/// one model only (the simulation's human is the upper_limb4 arm), which then says which
+/// model it needs instead of comparing names.
+template <KinematicModel M>
+const M* model_as(const ArmModel& model) noexcept {
+  return std::get_if<M>(&model);
+}
 
 /// What the toolkit knows about a registered model before one is built.
 struct ModelEntry {
