@@ -32,11 +32,12 @@ cmake_dependent_option(CSEF_BUILD_ROBOT "Build csef::robot (impedance controller
                        ON "CSEF_BUILD_PLANNER" OFF)
 cmake_dependent_option(CSEF_BUILD_SIM "Build csef::sim (closed-loop Panda simulation; needs robot and Orocos KDL)"
                        ON "CSEF_BUILD_ROBOT" OFF)
-cmake_dependent_option(CSEF_BUILD_APPS "Build the csef tool (needs baker, formats, planner, Boost)"
-                       ON "CSEF_BUILD_BAKER;CSEF_BUILD_FORMATS;CSEF_BUILD_PLANNER" OFF)
+cmake_dependent_option(CSEF_BUILD_STUDY
+  "Build csef::study (experiments and simulation campaigns; needs baker, formats, planner, Boost)"
+  ON "CSEF_BUILD_BAKER;CSEF_BUILD_FORMATS;CSEF_BUILD_PLANNER" OFF)
+cmake_dependent_option(CSEF_BUILD_APPS "Build the csef tool (needs study)" ON "CSEF_BUILD_STUDY" OFF)
 cmake_dependent_option(CSEF_BUILD_PYTHON
-  "Build the Python module csef (needs baker, formats, planner; Python 3, NumPy, pybind11)" ON
-  "CSEF_BUILD_BAKER;CSEF_BUILD_FORMATS;CSEF_BUILD_PLANNER" OFF)
+  "Build the Python module csef (needs study; Python 3, NumPy, pybind11)" ON "CSEF_BUILD_STUDY" OFF)
 option(CSEF_BUILD_TESTS "Build the Catch2 test suite of the parts that are built" ON)
 option(CSEF_BUILD_BENCH "Build the benchmarks of the parts that are built" ON)
 cmake_dependent_option(CSEF_BUILD_EXAMPLES "Build examples/ (and run them as tests)" ON
@@ -71,11 +72,11 @@ endif()
 if(CSEF_BUILD_PYTHON)
   include(cmake/csef_python.cmake)  # turns CSEF_BUILD_PYTHON off when Python or pybind11 is missing
 endif()
-if(CSEF_BUILD_APPS OR CSEF_BUILD_PYTHON OR (CSEF_BUILD_FUZZ AND CSEF_BUILD_BAKER AND CSEF_BUILD_FORMATS))
+if(CSEF_BUILD_STUDY OR (CSEF_BUILD_FUZZ AND CSEF_BUILD_BAKER AND CSEF_BUILD_FORMATS))
   find_package(Boost 1.74 REQUIRED COMPONENTS program_options)  # csef::config's INI parser
 endif()
 set(_parts runtime)
-foreach(_part FIELDS BAKER FORMATS PLANNER ROBOT SIM APPS PYTHON TESTS BENCH EXAMPLES)
+foreach(_part FIELDS BAKER FORMATS PLANNER ROBOT SIM STUDY APPS PYTHON TESTS BENCH EXAMPLES)
   if(CSEF_BUILD_${_part})
     string(TOLOWER ${_part} _name)
     list(APPEND _parts ${_name})
@@ -121,7 +122,7 @@ if(CSEF_BUILD_PLANNER)
   add_subdirectory(planner)
 endif()
 # Bake configs (INI) for the tool, the Python module and the config fuzz targets.
-if(CSEF_BUILD_APPS OR CSEF_BUILD_PYTHON OR (CSEF_BUILD_FUZZ AND CSEF_BUILD_BAKER AND CSEF_BUILD_FORMATS))
+if(CSEF_BUILD_STUDY OR (CSEF_BUILD_FUZZ AND CSEF_BUILD_BAKER AND CSEF_BUILD_FORMATS))
   add_subdirectory(config)
 endif()
 if(CSEF_BUILD_ROBOT)
@@ -129,6 +130,9 @@ if(CSEF_BUILD_ROBOT)
 endif()
 if(CSEF_BUILD_SIM)
   add_subdirectory(sim)
+endif()
+if(CSEF_BUILD_STUDY)
+  add_subdirectory(study)
 endif()
 if(CSEF_BUILD_APPS)
   add_subdirectory(apps)

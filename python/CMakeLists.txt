@@ -14,8 +14,9 @@ pybind11_add_module(csef_python MODULE NO_EXTRAS
   src/field.cpp
   src/bake.cpp
   src/rula.cpp
-  src/planner.cpp)
-target_link_libraries(csef_python PRIVATE csef_config csef_metadata csef_planner csef_formats
+  src/planner.cpp
+  src/study.cpp)
+target_link_libraries(csef_python PRIVATE csef_study csef_config csef_metadata csef_planner csef_formats
                                           csef_baker csef_fields csef_runtime)
 target_include_directories(csef_python PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 csef_target_warnings(csef_python)
@@ -26,7 +27,8 @@ set_target_properties(csef_python PROPERTIES
   INSTALL_RPATH "$ORIGIN/${_to_libs}")
 
 # The pure-Python files, copied next to the extension on every build.
-set(_py_sources __init__.py __init__.pyi rula.py rula.pyi planner.py planner.pyi py.typed)
+set(_py_sources __init__.py __init__.pyi rula.py rula.pyi planner.py planner.pyi study.py study.pyi
+                py.typed)
 set(_py_outputs "")
 foreach(_f ${_py_sources})
   add_custom_command(OUTPUT ${_pkg}/${_f}

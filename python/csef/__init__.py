@@ -14,7 +14,7 @@ values in weighted rad (the CSEF f_e, the TSEF F_e), gradients per axis unit.
 
 from ._csef import (Axis, Error, Field, Sample, Samples, Status, __version__, bake, load,
                     status_name)
-from . import planner, rula
+from . import planner, rula, study
 
 __all__ = ["Axis", "Error", "Field", "Sample", "Samples", "Status", "bake", "load", "planner",
-           "rula", "status_name", "__version__"]
+           "rula", "status_name", "study", "__version__"]

@@ -5,7 +5,7 @@ import enum
 import numpy as np
 import numpy.typing as npt
 
-from . import planner as planner, rula as rula
+from . import planner as planner, rula as rula, study as study
 
 __version__: str
 

@@ -20,4 +20,5 @@ PYBIND11_MODULE(_csef, m) {
   bind_bake(m);
   bind_rula(m);
   bind_planner(m);
+  bind_study(m);
 }

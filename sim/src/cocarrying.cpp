@@ -75,7 +75,7 @@ Result<CocarryingResult> run_cocarrying_trial(const runtime::Grid<4>& left_field
   const auto wall0 = std::chrono::steady_clock::now();
   if (std::string e = check_solvers(left_ik, right_ik); !e.empty())
     return make_error(spec.name + ": " + e);
-  if (method == Method::CsefOnline)
+  if (method != Method::Csef && method != Method::Ptp)
     return make_error(spec.name + ": co-carrying runs the csef and ptp methods only");
   if (!(spec.object_depth > 0.0) || !std::isfinite(spec.object_depth))
     return make_error(spec.name + ": the object depth must be > 0 m");

@@ -15,18 +15,6 @@
 
 namespace csef::sim {
 
-const char* to_string(Method m) noexcept {
-  switch (m) {
-    case Method::Csef:
-      return "csef";
-    case Method::Ptp:
-      return "ptp";
-    case Method::CsefOnline:
-      return "csef_online";
-  }
-  return "unknown";
-}
-
 Result<Vector4> ergonomic_posture(const runtime::Grid<4>& field, const fields::UpperLimb4& arm,
                                   const Eigen::Vector3d& hand) {
   const fields::SwivelFamily family(arm, hand);
@@ -241,6 +229,8 @@ Result<void> keep_plan(const planner::Plan& plan, const TrialSpec& spec, Method 
 Result<TrialResult> run_trial(const runtime::Grid<4>& field, const TrialSpec& spec, Method method) {
   const auto wall0 = std::chrono::steady_clock::now();
   const fields::UpperLimb4& arm = spec.arm;
+  if (method == Method::Tsef)
+    return make_error(spec.name + ": a trial runs the csef, ptp or csef_online method");
   TrialResult r = named(spec, method);
   // The plan of the human posture (the online mode has none: its references are logged).
   if (method != Method::CsefOnline) {
@@ -264,6 +254,8 @@ Result<TrialResult> run_trial(const runtime::Grid<2>& field, const TrialSpec& pl
   const auto wall0 = std::chrono::steady_clock::now();
   if (method == Method::CsefOnline)
     return make_error(planar_spec.name + ": the online mode needs the 4-DoF human");
+  if (method == Method::Tsef)
+    return make_error(planar_spec.name + ": a trial runs the csef, ptp or csef_online method");
   TrialSpec spec = planar_spec;
   spec.human.planar = true;
   const fields::PlanarArm2 planar = sagittal_planar_arm(spec.arm);

@@ -3,9 +3,16 @@
 // line and exit 2 without output.
 #include <catch2/catch.hpp>
 
+#include <hdf5.h>
+#include <hdf5_hl.h>
+
+#include <Eigen/Geometry>
+
 #include "cli_harness.hpp"
-#include "csef/cli/cocarrying_config.hpp"
-#include "csef/cli/sim_config.hpp"
+#include "csef/robot/panda_kinematics.hpp"
+#include "csef/sim/panda_model.hpp"
+#include "csef/study/cocarrying_config.hpp"
+#include "csef/study/sim_config.hpp"
 #include "hdf5_attribute.hpp"
 
 using namespace csef;
@@ -20,6 +27,39 @@ std::string cocarry_config(const std::filesystem::path& dir, const std::string& 
                               "[start.a]\ncenter = 0.35, 0, -0.25\n" +
                               extra);
 }
+
+// A dataset of doubles (all of it, row-major), or empty when it cannot be read.
+std::vector<double> read_doubles(const std::string& path, const std::string& name) {
+  std::vector<double> v;
+  const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (f < 0) return v;
+  int rank = 0;
+  hsize_t dims[2] = {1, 1};
+  if (H5LTget_dataset_ndims(f, name.c_str(), &rank) >= 0 && rank >= 1 && rank <= 2 &&
+      H5LTget_dataset_info(f, name.c_str(), dims, nullptr, nullptr) >= 0) {
+    v.resize(static_cast<std::size_t>(dims[0] * (rank == 2 ? dims[1] : 1)));
+    if (H5LTread_dataset_double(f, name.c_str(), v.data()) < 0) v.clear();
+  }
+  H5Fclose(f);
+  return v;
+}
+
+// A double array attribute of `n` values (empty when missing or of another size).
+std::vector<double> read_attribute(const std::string& path, const char* object, const char* name,
+                                   std::size_t n) {
+  std::vector<double> v(n);
+  const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (f < 0) return {};
+  hsize_t dims = 0;
+  H5T_class_t type_class;
+  std::size_t type_size = 0;
+  const bool ok = H5Aexists_by_name(f, object, name, H5P_DEFAULT) > 0 &&
+                  H5LTget_attribute_info(f, object, name, &dims, &type_class, &type_size) >= 0 &&
+                  dims == n && H5LTget_attribute_double(f, object, name, v.data()) >= 0;
+  H5Fclose(f);
+  return ok ? v : std::vector<double>{};
+}
+
 }  // namespace
 
 TEST_CASE("csef simulate runs a one-trial co-carrying scenario", "[sim][cli][cocarrying]") {
@@ -35,6 +75,36 @@ TEST_CASE("csef simulate runs a one-trial co-carrying scenario", "[sim][cli][coc
   CHECK(test::hdf5_string_attribute(log, "left", "frame") == "world");
   CHECK(test::hdf5_string_attribute(log, "right", "frame") == "world");
   CHECK(test::hdf5_string_attribute(log, "/", "frame") == "<missing>");
+  CHECK(test::hdf5_string_attribute(log, "left/ee", "frame") == "world");
+  CHECK(test::hdf5_string_attribute(log, "left/robot_q", "frame") == "joint space");
+  // Each arm's logged end effector is FK of its logged joints (the closed-form DH kinematics,
+  // not the simulation's KDL chain) through the base pose the log records, at every tick.
+  for (const char* arm : {"left", "right"}) {
+    INFO(arm);
+    const std::string group = arm;
+    const std::vector<double> q = read_doubles(log, group + "/robot_q");
+    const std::vector<double> ee = read_doubles(log, group + "/ee");
+    const std::vector<double> p = read_attribute(log, arm, "base_position", 3);
+    const std::vector<double> o = read_attribute(log, arm, "base_orientation", 4);
+    REQUIRE(p.size() == 3);
+    REQUIRE(o.size() == 4);
+    REQUIRE(!q.empty());
+    REQUIRE(q.size() / 7 == ee.size() / 3);
+    CHECK(std::abs(Eigen::Vector4d(o[0], o[1], o[2], o[3]).norm() - 1.0) < 1e-12);
+    Eigen::Isometry3d world_from_base = Eigen::Isometry3d::Identity();
+    world_from_base.linear() = Eigen::Quaterniond(o[0], o[1], o[2], o[3]).toRotationMatrix();
+    world_from_base.translation() = Eigen::Vector3d(p[0], p[1], p[2]);
+    // The two robots stand apart: a base pose left out (identity) would not pass.
+    CHECK(world_from_base.translation().norm() > 0.1);
+    const Eigen::Isometry3d flange_to_ee = sim::PandaModelOptions::default_flange_to_ee();
+    double worst = 0.0;
+    for (std::size_t k = 0; k < q.size() / 7; ++k) {
+      const robot::Vector7d qk = Eigen::Map<const robot::Vector7d>(&q[7 * k]);
+      const Eigen::Vector3d fk = world_from_base * robot::panda_forward(qk, flange_to_ee).translation();
+      worst = std::max(worst, (fk - Eigen::Map<const Eigen::Vector3d>(&ee[3 * k])).norm());
+    }
+    CHECK(worst < 1e-9);
+  }
   std::ifstream csv(dir / "out/summary.csv");
   std::stringstream text;
   text << csv.rdbuf();
@@ -50,8 +120,8 @@ TEST_CASE("csef simulate runs a one-trial co-carrying scenario", "[sim][cli][coc
 
 TEST_CASE("Shipped co-carrying config parses", "[sim][cli][cocarrying]") {
   const std::string path = test::source_path("configs/sim_cocarrying.ini");
-  CHECK(cli::is_cocarrying_config(path));
-  auto c = cli::load_cocarrying_config(path);
+  CHECK(study::is_cocarrying_config(path));
+  auto c = study::load_cocarrying_config(path);
   INFO(c.error());
   REQUIRE(c.ok());
   CHECK(c->subjects.size() == 2);
@@ -120,8 +190,8 @@ TEST_CASE("The shared simulation keys read alike in both scenarios", "[sim][cli]
   for (const char* line : bad_lines) {
     const std::string g = test::write_text(dir / "g.ini", guidance_head + line);
     const std::string c = test::write_text(dir / "c.ini", cocarrying_head + line);
-    auto guidance = cli::load_sim_config(g);
-    auto cocarrying = cli::load_cocarrying_config(c);
+    auto guidance = study::load_sim_config(g);
+    auto cocarrying = study::load_cocarrying_config(c);
     INFO(line);
     REQUIRE_FALSE(guidance.ok());
     REQUIRE_FALSE(cocarrying.ok());
@@ -129,9 +199,9 @@ TEST_CASE("The shared simulation keys read alike in both scenarios", "[sim][cli]
   }
   // ... and a good value is taken by both.
   const std::string good = "[human]\nstiffness = 7\n[plant]\nsubsteps = 3\nfriction = false\n";
-  auto guidance = cli::load_sim_config(test::write_text(dir / "g.ini", guidance_head + good));
+  auto guidance = study::load_sim_config(test::write_text(dir / "g.ini", guidance_head + good));
   auto cocarrying =
-      cli::load_cocarrying_config(test::write_text(dir / "c.ini", cocarrying_head + good));
+      study::load_cocarrying_config(test::write_text(dir / "c.ini", cocarrying_head + good));
   REQUIRE(guidance.ok());
   REQUIRE(cocarrying.ok());
   CHECK(guidance->base.human.stiffness == 7.0);

@@ -25,13 +25,13 @@ namespace {
 bool fill(hid_t f) {
   const std::vector<double> x = {1.0, 2.5, -3.0, 4.0, 5.0, 6.0};
   const std::vector<int> n = {3, 0, 7};
-  bool ok = cli::write_double_dataset(f, "x", x.data(), 3, 2, "m", "a 3 x 2 table") &&
-            cli::write_double_dataset(f, "t", x.data(), 6, 1, "s", "a column") &&
-            cli::write_int_dataset(f, "n", n.data(), 3) &&
-            cli::write_int_dataset(f, "empty", nullptr, 0) &&
+  bool ok = study::write_double_dataset(f, "x", x.data(), 3, 2, "m", "a 3 x 2 table") &&
+            study::write_double_dataset(f, "t", x.data(), 6, 1, "s", "a column") &&
+            study::write_int_dataset(f, "n", n.data(), 3) &&
+            study::write_int_dataset(f, "empty", nullptr, 0) &&
             H5LTset_attribute_string(f, "/", "status", "reached") >= 0;
-  const hid_t g = cli::create_group(f, "left");
-  ok = ok && g >= 0 && cli::write_double_dataset(g, "f_e", x.data(), 2, 1, "rad", "two values");
+  const hid_t g = study::create_group(f, "left");
+  ok = ok && g >= 0 && study::write_double_dataset(g, "f_e", x.data(), 2, 1, "rad", "two values");
   if (g >= 0) ok = H5Gclose(g) >= 0 && ok;
   return ok;
 }
@@ -39,11 +39,11 @@ bool fill(hid_t f) {
 }  // namespace
 
 TEST_CASE("in-memory HDF5 outputs read back and repeat byte for byte", "[cli][hdf5]") {
-  Result<std::string> a = cli::build_hdf5_image(fill, "a.h5");
+  Result<std::string> a = study::build_hdf5_image(fill, "a.h5");
   REQUIRE(a.ok());
   // Past the next whole second: HDF5 object times have a resolution of one second.
   std::this_thread::sleep_for(std::chrono::milliseconds(1100));
-  Result<std::string> b = cli::build_hdf5_image(fill, "a.h5");
+  Result<std::string> b = study::build_hdf5_image(fill, "a.h5");
   REQUIRE(b.ok());
   CHECK(a.value() == b.value());
 

@@ -3,7 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include "cli_harness.hpp"
-#include "csef/cli/sim_config.hpp"
+#include "csef/study/sim_config.hpp"
 #include "hdf5_attribute.hpp"
 
 using namespace csef;
@@ -54,7 +54,7 @@ TEST_CASE("csef simulate runs the online mode beside PTP", "[sim][cli]") {
 TEST_CASE("Shipped simulation configs parse", "[sim][cli]") {
   for (const char* name :
        {"configs/sim_guidance.ini", "configs/sim_drilling.ini", "configs/sim_guidance_2dof.ini"}) {
-    auto c = cli::load_sim_config(test::source_path(name));
+    auto c = study::load_sim_config(test::source_path(name));
     INFO(c.error());
     REQUIRE(c.ok());
     CHECK(c->subjects.size() == 3);

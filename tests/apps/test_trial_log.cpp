@@ -52,7 +52,7 @@ TEST_CASE("write_trial_log stores every tick with units and the frame", "[sim][c
   REQUIRE(f >= 0);
   const hid_t g = H5Gcreate2(f, "left", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
   REQUIRE(g >= 0);
-  CHECK(cli::write_trial_log(g, log, cli::LogFrame::World));
+  CHECK(study::write_trial_log(g, log, study::LogFrame::World, Eigen::Isometry3d::Identity()));
   H5Gclose(g);
   H5Fclose(f);
 

@@ -7,10 +7,10 @@
 
 #include "cli_harness.hpp"
 #include "csef/cli/bake_config.hpp"
-#include "csef/cli/experiment_config.hpp"
+#include "csef/study/experiment_config.hpp"
 #ifdef CSEF_HAVE_SIM
-#include "csef/cli/cocarrying_config.hpp"
-#include "csef/cli/sim_config.hpp"
+#include "csef/study/cocarrying_config.hpp"
+#include "csef/study/sim_config.hpp"
 #endif
 #include "csef/formats/hdf5_io.hpp"
 #include "csef/formats/octomap_io.hpp"
@@ -159,13 +159,13 @@ TEST_CASE("every config in configs/ loads") {
     // A bake config, an experiment config (csef plan/experiment) naming two bake configs, or
     // a simulation config (csef simulate).
     auto c = cli::load_bake_config(entry.path().string());
-    auto e = cli::load_experiment_config(entry.path().string());
+    auto e = study::load_experiment_config(entry.path().string());
     bool loads = c.ok() || e.ok();
     std::string why = c.error() + " / " + e.error();
     if (entry.path().filename().string().rfind("sim_", 0) == 0) {
 #ifdef CSEF_HAVE_SIM
-      auto s = cli::load_sim_config(entry.path().string());
-      auto co = cli::load_cocarrying_config(entry.path().string());
+      auto s = study::load_sim_config(entry.path().string());
+      auto co = study::load_cocarrying_config(entry.path().string());
       loads = loads || s.ok() || co.ok();
       why += " / " + s.error() + " / " + co.error();
 #else

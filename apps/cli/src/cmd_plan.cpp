@@ -3,14 +3,51 @@
 #include <ostream>
 
 #include "command_line.hpp"
-#include "csef/cli/experiment_config.hpp"
-#include "csef/cli/figure_script.hpp"
 #include "csef/cli/parse.hpp"
-#include "csef/cli/path_output.hpp"
-#include "csef/cli/plan_session.hpp"
+#include "csef/study/experiment_config.hpp"
+#include "csef/study/path_output.hpp"
+#include "csef/study/plan_session.hpp"
 
 namespace csef::cli {
 namespace po = boost::program_options;
+using study::PlanCase;
+using study::PlannedCase;
+using study::PlanSession;
+
+namespace {
+
+// The case to plan: --case NAME, else the config's first, with --start and --target in place
+// of the case's (a "custom" case).
+Result<PlanCase> plan_case(const po::variables_map& vm, const study::ExperimentConfig& config) {
+  PlanCase pc;
+  if (vm.count("case")) {
+    const std::string name = vm["case"].as<std::string>();
+    bool found = false;
+    for (const PlanCase& c : config.cases)
+      if (c.name == name) pc = c, found = true;
+    if (!found) return make_error("--case '" + name + "': no [case." + name + "] in " + config.path);
+  } else if (!config.cases.empty()) {
+    pc = config.cases.front();
+  } else if (!vm.count("start") || !vm.count("target")) {
+    return make_error(config.path + " has no [case.*]: give --start and --target");
+  }
+  // NaN/inf are accepted here on purpose: the planners answer them with InvalidInput.
+  for (const char* key : {"start", "target"}) {
+    if (!vm.count(key)) continue;
+    Result<std::vector<double>> v = parse_coordinate_list(vm[key].as<std::string>());
+    if (!v) return make_error(std::string("--") + key + ": " + v.error());
+    fields::JointVector j(static_cast<Eigen::Index>(std::min<std::size_t>(v->size(), 7)));
+    for (Eigen::Index i = 0; i < j.size(); ++i) j[i] = (*v)[static_cast<std::size_t>(i)];
+    if (std::string(key) == "start")
+      pc.start = j;
+    else
+      pc.target = j;
+    pc.name = "custom";
+  }
+  return pc;
+}
+
+}  // namespace
 
 int run_plan(const Args& args, std::ostream& out, std::ostream& err) {
   po::options_description desc("options");
@@ -37,36 +74,14 @@ int run_plan(const Args& args, std::ostream& out, std::ostream& err) {
     err << "csef plan: " << line << "\n";
     return kExitBadInput;
   };
-  Result<PlannerKind> kind = parse_planner(p.vm["planner"].as<std::string>());
+  Result<planner::Method> kind = study::parse_planner(p.vm["planner"].as<std::string>());
   if (!kind) return fail("--planner: " + kind.error());
-  Result<ExperimentConfig> config = load_experiment_config(p.vm["config"].as<std::string>());
+  Result<study::ExperimentConfig> config = study::load_experiment_config(p.vm["config"].as<std::string>());
   if (!config) return fail(config.error());
 
-  PlanCase pc;
-  if (p.vm.count("case")) {
-    const std::string name = p.vm["case"].as<std::string>();
-    bool found = false;
-    for (const PlanCase& c : config->cases)
-      if (c.name == name) pc = c, found = true;
-    if (!found) return fail("--case '" + name + "': no [case." + name + "] in " + config->path);
-  } else if (!config->cases.empty()) {
-    pc = config->cases.front();
-  } else if (!p.vm.count("start") || !p.vm.count("target")) {
-    return fail(config->path + " has no [case.*]: give --start and --target");
-  }
-  // NaN/inf are accepted here on purpose: the planners answer them with InvalidInput.
-  for (const char* key : {"start", "target"}) {
-    if (!p.vm.count(key)) continue;
-    Result<std::vector<double>> v = parse_coordinate_list(p.vm[key].as<std::string>());
-    if (!v) return fail(std::string("--") + key + ": " + v.error());
-    fields::JointVector j(static_cast<Eigen::Index>(std::min<std::size_t>(v->size(), 7)));
-    for (Eigen::Index i = 0; i < j.size(); ++i) j[i] = (*v)[static_cast<std::size_t>(i)];
-    if (std::string(key) == "start")
-      pc.start = j;
-    else
-      pc.target = j;
-    pc.name = "custom";
-  }
+  Result<PlanCase> chosen = plan_case(p.vm, *config);
+  if (!chosen) return fail(chosen.error());
+  const PlanCase& pc = *chosen;
 
   Result<std::unique_ptr<PlanSession>> session = PlanSession::create(config.value(), true);
   if (!session) return fail(session.error());
@@ -83,25 +98,13 @@ int run_plan(const Args& args, std::ostream& out, std::ostream& err) {
     return fail(std::string(to_string(kind.value())) + " planner: invalid input: " + plan.message);
 
   const std::string prefix = p.vm["out"].as<std::string>();
+  const bool figure = !p.vm.count("no-figure");
   if (plan.size() > 0) {
-    // CSV, HDF5 and figure all staged, then renamed into place together (path_output.hpp).
-    metadata::ProductFiles files;
-    if (Result<void> w = write_path_csv(files, prefix + ".csv", plan, s.dof(), s.task_dim()); !w)
+    const std::string title = std::string(to_string(kind.value())) + " planner, case " + pc.name +
+                              ": " + planner::to_string(plan.status);
+    if (Result<void> w = study::write_plan_files(prefix, plan, s.dof(), s.task_dim(), figure, title);
+        !w)
       return fail(w.error());
-    if (Result<void> w = write_path_hdf5(files, prefix + ".h5", plan, s.dof(), s.task_dim()); !w)
-      return fail(w.error());
-    if (!p.vm.count("no-figure")) {
-      Result<std::string> png = files.stage(prefix + ".png");
-      if (!png) return fail(png.error());
-      // The script reads the staged CSV (the other outputs are not in place yet).
-      Result<void> fig = run_figure_script(
-          "plot_plan.py", {files.staged_path(prefix + ".csv"), png.value(), std::to_string(s.dof()),
-                           std::to_string(s.task_dim()),
-                           std::string(to_string(kind.value())) + " planner, case " + pc.name +
-                               ": " + planner::to_string(plan.status)});
-      if (!fig) return fail(files.in_target_terms(fig.error()));
-    }
-    if (Result<void> c = files.commit(); !c) return fail(c.error());
   }
   const planner::PathMetrics& m = r.metrics;
   out << to_string(kind.value()) << " planner, case " << pc.name << ": "
@@ -113,7 +116,7 @@ int run_plan(const Args& args, std::ostream& out, std::ostream& err) {
       << (m.success ? "yes" : "no") << "\n";
   if (plan.size() > 0)
     out << "  wrote " << prefix << ".csv, " << prefix << ".h5"
-        << (p.vm.count("no-figure") ? "" : ", " + prefix + ".png") << "\n";
+        << (figure ? ", " + prefix + ".png" : "") << "\n";
   return plan.reached() ? kExitOk : kExitCheckFailed;
 }
 

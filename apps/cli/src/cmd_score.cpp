@@ -18,6 +18,36 @@ const char* action_level(int score) {
   if (score <= 6) return "investigate and change soon";
   return "investigate and change immediately";
 }
+
+// The posture, its RULA angles and parts, and the surrogate, as `csef score` prints them.
+void print_score(const fields::UpperLimb4& arm, const fields::UpperLimb4::Joints& joints,
+                 fields::Side side, const fields::RulaScore& s, const fields::RulaSurrogate& g,
+                 std::ostream& out) {
+  const auto& a = s.angles;
+  bool inside = true;
+  for (int i = 0; i < 4; ++i)
+    inside = inside && joints[i] >= arm.info().lower[i] && joints[i] <= arm.info().upper[i];
+  out << std::setprecision(6);
+  out << "posture   q = (" << joints[0] << ", " << joints[1] << ", " << joints[2] << ", "
+      << joints[3] << ") rad, " << (side == fields::Side::Right ? "right" : "left") << " arm, L1 "
+      << arm.segments().upper_arm << " m, L2 " << arm.segments().forearm << " m"
+      << (inside ? "" : " (OUTSIDE the joint limits)") << "\n";
+  out << "angles    upper arm elevation " << a.elevation_deg << " deg, extension "
+      << a.extension_deg << " deg, abduction " << a.abduction_deg << " deg; elbow flexion "
+      << a.elbow_flexion_deg << " deg; hand lateral offset " << a.hand_lateral_m << " m\n";
+  out << "RULA      upper arm " << s.upper_arm << " (position " << s.upper_arm_position
+      << (s.abducted ? ", +1 abducted" : "") << "), lower arm " << s.lower_arm
+      << (s.across_midline ? " (+1 across the midline)" : "")
+      << (s.out_to_side ? " (+1 out to the side)" : "") << ", wrist " << s.wrist << ", twist "
+      << s.wrist_twist << "\n";
+  out << "          score A " << s.score_a << ", wrist/arm " << s.wrist_arm << ", score B "
+      << s.score_b << ", neck/trunk/leg " << s.neck_trunk_leg << ", grand score " << s.score_c
+      << " (" << action_level(s.score_c) << ")\n";
+  out << "surrogate S = " << g.value << " (upper arm " << g.upper_arm << ", lower arm "
+      << g.lower_arm << "), dS/dq = (" << g.gradient[0] << ", " << g.gradient[1] << ", "
+      << g.gradient[2] << ", " << g.gradient[3] << ") per rad\n";
+}
+
 }  // namespace
 
 int run_score(const Args& args, std::ostream& out, std::ostream& err) {
@@ -72,35 +102,15 @@ int run_score(const Args& args, std::ostream& out, std::ostream& err) {
   Result<fields::ArmModel> built = baker::arm_model(config, side);
   if (!built) return err << "csef score: " << built.error() << "\n", kExitBadInput;
   // RULA is defined on the upper limb (rula_score.hpp): the registry's rula models are it.
-  const fields::UpperLimb4& arm = std::get<fields::UpperLimb4>(built.value());
+  const fields::UpperLimb4* limb = fields::model_as<fields::UpperLimb4>(built.value());
+  if (!limb) return err << "csef score: RULA scores the upper_limb4 model only\n", kExitBadInput;
+  const fields::UpperLimb4& arm = *limb;
   const fields::UpperLimb4::Joints joints(q->data());
   Result<fields::RulaScore> s = fields::rula_score(arm, joints, options);
   Result<fields::RulaSurrogate> g = fields::rula_surrogate(arm, joints, options);
   if (!s) return err << "csef score: " << s.error() << "\n", kExitBadInput;
   if (!g) return err << "csef score: " << g.error() << "\n", kExitBadInput;
-  const auto& a = s->angles;
-  bool inside = true;
-  for (int i = 0; i < 4; ++i)
-    inside = inside && joints[i] >= arm.info().lower[i] && joints[i] <= arm.info().upper[i];
-  out << std::setprecision(6);
-  out << "posture   q = (" << joints[0] << ", " << joints[1] << ", " << joints[2] << ", "
-      << joints[3] << ") rad, " << (side == fields::Side::Right ? "right" : "left") << " arm, L1 "
-      << arm.segments().upper_arm << " m, L2 " << arm.segments().forearm << " m"
-      << (inside ? "" : " (OUTSIDE the joint limits)") << "\n";
-  out << "angles    upper arm elevation " << a.elevation_deg << " deg, extension "
-      << a.extension_deg << " deg, abduction " << a.abduction_deg << " deg; elbow flexion "
-      << a.elbow_flexion_deg << " deg; hand lateral offset " << a.hand_lateral_m << " m\n";
-  out << "RULA      upper arm " << s->upper_arm << " (position " << s->upper_arm_position
-      << (s->abducted ? ", +1 abducted" : "") << "), lower arm " << s->lower_arm
-      << (s->across_midline ? " (+1 across the midline)" : "")
-      << (s->out_to_side ? " (+1 out to the side)" : "") << ", wrist " << s->wrist << ", twist "
-      << s->wrist_twist << "\n";
-  out << "          score A " << s->score_a << ", wrist/arm " << s->wrist_arm << ", score B "
-      << s->score_b << ", neck/trunk/leg " << s->neck_trunk_leg << ", grand score " << s->score_c
-      << " (" << action_level(s->score_c) << ")\n";
-  out << "surrogate S = " << g->value << " (upper arm " << g->upper_arm << ", lower arm "
-      << g->lower_arm << "), dS/dq = (" << g->gradient[0] << ", " << g->gradient[1] << ", "
-      << g->gradient[2] << ", " << g->gradient[3] << ") per rad\n";
+  print_score(arm, joints, side, *s, *g, out);
   return kExitOk;
 }
 

@@ -37,6 +37,13 @@ const M* model_as(const ArmModel& model) noexcept {
   return std::get_if<M>(&model);
 }
 
+/// True when `name` (a config's or a file's model name) names the model type M: for the
+/// configs of code defined for particular models (the simulation's human arms).
+template <KinematicModel M>
+constexpr bool is_model(std::string_view name) noexcept {
+  return name == M::kName;
+}
+
 /// What the toolkit knows about a registered model before one is built.
 struct ModelEntry {
   std::string_view name;  ///< the name of configs and files (M::kName)

@@ -10,6 +10,7 @@
 #include <Eigen/Core>
 
 #include "csef/fields/models/upper_limb4/upper_limb4.hpp"
+#include "csef/planner/method.hpp"
 #include "csef/planner/case2.hpp"
 #include "csef/planner/ptp_planner.hpp"
 #include "csef/robot/cartesian_impedance.hpp"
@@ -21,9 +22,10 @@ namespace csef::sim {
 /// Csef: the CSEF planner's path as the reference; Ptp: the PTP baseline's; CsefOnline: no
 /// path, the field-driven controller (robot::ErgonomicController) steps the online planner
 /// from the measured human posture every tick.
-enum class Method { Csef = 0, Ptp = 1, CsefOnline = 2 };
-/// "csef", "ptp", "csef_online".
-const char* to_string(Method m) noexcept;
+/// The planner of a trial (Csef, Ptp or CsefOnline; a Tsef trial is refused): the toolkit's one
+/// planner choice, csef/planner/method.hpp.
+using planner::Method;
+using planner::to_string;
 
 struct TrialSpec {
   std::string name;                    ///< e.g. "S1/start_a"

@@ -9,15 +9,16 @@
 #include <string>
 #include <vector>
 
-#include "csef/cli/bake_config.hpp"
+#include "csef/baker/bake_job.hpp"
+#include "csef/config/bake_config.hpp"
 #include "csef/runtime/result.hpp"
 #include "csef/sim/trial.hpp"
 
-namespace csef::cli {
+namespace csef::study {
 
 struct SimSubject {
   std::string name;         ///< the section suffix, e.g. "S1" for [subject.S1]
-  BakeConfig field;         ///< field: a kind-csef upper_limb4 bake config (relative to the config)
+  baker::BakeJob field;         ///< field: a kind-csef upper_limb4 bake config (relative to the config)
   double body_mass = 70.0;  ///< kg
   /// Shoulder position in the robot base frame (m) and the direction the subject faces
   /// (yaw about z, rad; pi: facing the robot along -x).
@@ -58,4 +59,4 @@ struct SimConfig {
 
 Result<SimConfig> load_sim_config(const std::string& path);
 
-}  // namespace csef::cli
+}  // namespace csef::study

@@ -10,22 +10,22 @@
 #include <string>
 #include <string_view>
 
-#include "csef/cli/experiment_config.hpp"
+#include "csef/study/experiment_config.hpp"
 #include "csef/formats/field_file.hpp"
+#include "csef/planner/method.hpp"
 #include "csef/planner/metrics.hpp"
 #include "csef/planner/plan.hpp"
 #include "csef/planner/tsef_graph.hpp"
 
-namespace csef::cli {
+namespace csef::study {
 
-enum class PlannerKind { Csef, Tsef, Ptp };
-inline constexpr PlannerKind kAllPlanners[] = {PlannerKind::Csef, PlannerKind::Tsef,
-                                               PlannerKind::Ptp};
+/// The planners Table I compares, in its column order.
+inline constexpr planner::Method kAllPlanners[] = {planner::Method::Csef, planner::Method::Tsef,
+                                                   planner::Method::Ptp};
 
-/// "csef", "tsef", "ptp".
-const char* to_string(PlannerKind kind) noexcept;
-/// The inverse of to_string; the error lists the choices.
-Result<PlannerKind> parse_planner(std::string_view text);
+/// The Table I planner named "csef", "tsef" or "ptp" (planner::to_string); the error lists
+/// the choices.
+Result<planner::Method> parse_planner(std::string_view text);
 
 struct PlannedCase {
   planner::Plan plan;
@@ -56,7 +56,7 @@ class PlanSession {
 
   /// Plans with `kind` from `start` (rad) to `target` (m), timing the median of `repeats`
   /// runs, and evaluates the last plan. Never throws for bad numbers: they become statuses.
-  PlannedCase run(PlannerKind kind, const fields::JointVector& start,
+  PlannedCase run(planner::Method kind, const fields::JointVector& start,
                   const fields::TaskVector& target, int repeats);
 
   const formats::FieldFile& csef_file() const noexcept;
@@ -68,4 +68,4 @@ class PlanSession {
   std::unique_ptr<State> s_;
 };
 
-}  // namespace csef::cli
+}  // namespace csef::study

@@ -5,10 +5,10 @@
 #include <filesystem>
 #include <ostream>
 
-#include "csef/cli/figure_script.hpp"
+#include "csef/study/figure_script.hpp"
 #include "csef/runtime/result.hpp"
 
-namespace csef::cli {
+namespace csef::study {
 
 /// Draws sim_scores.png, sim_rmse.png and sim_hand_paths.png into `dir` and prints their
 /// names on `out`. The error is one line naming the figures and how to skip them.
@@ -21,4 +21,4 @@ inline Result<void> draw_sim_figures(const std::filesystem::path& dir, std::ostr
   return {};
 }
 
-}  // namespace csef::cli
+}  // namespace csef::study

@@ -7,7 +7,7 @@
 
 #include "csef/runtime/result.hpp"
 
-namespace csef::cli {
+namespace csef::study {
 
 /// The path of tools/<name>: $CSEF_TOOLS_DIR, else <executable dir>/../share/csef/tools (an
 /// installed tree), else the source tree the program was built from. Error: one line.
@@ -22,4 +22,4 @@ Result<std::string> find_shipped(const std::string& folder, const std::string& n
 /// last line of output when it fails.
 Result<void> run_figure_script(const std::string& name, const std::vector<std::string>& args);
 
-}  // namespace csef::cli
+}  // namespace csef::study

@@ -1,4 +1,4 @@
-#include "csef/cli/plan_session.hpp"
+#include "csef/study/plan_session.hpp"
 
 #include <array>
 #include <cmath>
@@ -7,35 +7,24 @@
 #include "csef/baker/bake_job.hpp"
 #include "csef/fields/tsef.hpp"
 #include "csef/formats/hdf5_io.hpp"
+#include "csef/metadata/attribute_names.hpp"
 #include "csef/metadata/job_files.hpp"
 #include "csef/planner/arm.hpp"
 #include "csef/planner/case2.hpp"
 #include "csef/planner/ptp_planner.hpp"
 #include "csef/planner/tsef_planner.hpp"
 
-namespace csef::cli {
+namespace csef::study {
 
-const char* to_string(PlannerKind kind) noexcept {
-  switch (kind) {
-    case PlannerKind::Csef:
-      return "csef";
-    case PlannerKind::Tsef:
-      return "tsef";
-    case PlannerKind::Ptp:
-      return "ptp";
-  }
-  return "unknown";
-}
-
-Result<PlannerKind> parse_planner(std::string_view text) {
-  for (PlannerKind k : kAllPlanners)
-    if (text == to_string(k)) return k;
+Result<planner::Method> parse_planner(std::string_view text) {
+  for (planner::Method k : kAllPlanners)
+    if (text == planner::to_string(k)) return k;
   return make_error("unknown planner '" + std::string(text) + "' (expected csef, tsef or ptp)");
 }
 
 Result<planner::TsefGraph> tsef_graph(const formats::FieldFile& f) {
-  const formats::Layer* reach = f.find_layer("reachable");
-  const formats::Layer* q = f.find_layer("q_star");
+  const formats::Layer* reach = f.find_layer(metadata::kLayerReachable);
+  const formats::Layer* q = f.find_layer(metadata::kLayerQStar);
   if (f.kind != "tsef" || !reach || !q)
     return make_error("not a TSEF file (kind tsef with layers value, reachable, q_star)");
   std::vector<runtime::Axis> axes;
@@ -152,7 +141,7 @@ void PlanSession::random_case(std::mt19937_64& rng, fields::JointVector& start,
   target = hand(draw());
 }
 
-PlannedCase PlanSession::run(PlannerKind kind, const fields::JointVector& start,
+PlannedCase PlanSession::run(planner::Method kind, const fields::JointVector& start,
                              const fields::TaskVector& target, int repeats) {
   PlannedCase out;
   std::visit(
@@ -168,14 +157,20 @@ PlannedCase PlanSession::run(PlannerKind kind, const fields::JointVector& start,
         if (target.size() == P) p = target;
         auto once = [&] {
           switch (kind) {
-            case PlannerKind::Csef:
+            case planner::Method::Csef:
               return planner::plan_case2(grid, *s_->ik, planner::to_joint_vector(q0),
                                          planner::to_task_vector(p), s_->config.case2, &t.q_star);
-            case PlannerKind::Tsef:
+            case planner::Method::Tsef:
               return planner::plan_tsef(s_->graph, s_->search, t.arm, p0, q0, p,
                                         s_->config.tsef_planner);
-            case PlannerKind::Ptp:
+            case planner::Method::Ptp:
               break;
+            case planner::Method::CsefOnline: {
+              planner::Plan refused;
+              refused.status = planner::PlanStatus::InvalidInput;
+              refused.message = "csef_online is a closed-loop method, not a Table I planner";
+              return refused;
+            }
           }
           return planner::plan_ptp(grid, t.arm, p0, q0, p, s_->config.ptp);
         };
@@ -188,4 +183,4 @@ PlannedCase PlanSession::run(PlannerKind kind, const fields::JointVector& start,
   return out;
 }
 
-}  // namespace csef::cli
+}  // namespace csef::study

@@ -8,7 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "csef/cli/bake_config.hpp"
+#include "csef/baker/bake_job.hpp"
+#include "csef/config/bake_config.hpp"
 #include "csef/fields/joint_vector.hpp"
 #include "csef/fields/tsef_gradient.hpp"
 #include "csef/planner/case2.hpp"
@@ -17,7 +18,7 @@
 #include "csef/planner/tsef_planner.hpp"
 #include "csef/runtime/result.hpp"
 
-namespace csef::cli {
+namespace csef::study {
 
 /// One start/target pair: the human's posture q0 (rad) and the hand's target (m, task frame).
 struct PlanCase {
@@ -29,8 +30,8 @@ struct PlanCase {
 
 struct ExperimentConfig {
   std::string path;
-  BakeConfig csef;              ///< fields.csef: a kind-csef bake config (joint space)
-  BakeConfig tsef;              ///< fields.tsef: a kind-tsef bake config of the same arm and task
+  baker::BakeJob csef;              ///< fields.csef: a kind-csef bake config (joint space)
+  baker::BakeJob tsef;              ///< fields.tsef: a kind-tsef bake config of the same arm and task
   std::vector<PlanCase> cases;  ///< [case.*] in file order
   int random_cases = 1000;      ///< random.count: seeded random start/target pairs
   std::uint64_t seed = 1;       ///< random.seed
@@ -46,4 +47,4 @@ struct ExperimentConfig {
 /// Every error is one line naming the file, key and value.
 Result<ExperimentConfig> load_experiment_config(const std::string& path);
 
-}  // namespace csef::cli
+}  // namespace csef::study

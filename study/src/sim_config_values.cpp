@@ -4,7 +4,7 @@
 
 #include "csef/config/text_file.hpp"
 
-namespace csef::cli {
+namespace csef::study {
 
 const std::set<std::string>& shared_sim_keys() {
   static const std::set<std::string> keys = {"simulation.scenario",
@@ -61,13 +61,13 @@ std::vector<std::string> SimConfigValues::names(const std::string& kind) const {
 }
 
 Error SimConfigValues::bad(const std::string& key, const std::string& why) const {
-  return make_error(path_ + ": " + key + " = '" + std::string(trim(value(key))) + "': " + why);
+  return make_error(path_ + ": " + key + " = '" + std::string(config::trim(value(key))) + "': " + why);
 }
 
 std::optional<Error> SimConfigValues::real(const std::string& key, double& out, double lo,
                                            bool open, double hi) const {
   if (!has(key)) return std::nullopt;
-  Result<double> v = parse_real(value(key));
+  Result<double> v = config::parse_real(value(key));
   if (!v) return bad(key, v.error());
   if (open ? !(*v > lo) : !(*v >= lo))
     return bad(key, std::string("must be ") + (open ? "> " : ">= ") + std::to_string(lo));
@@ -78,7 +78,7 @@ std::optional<Error> SimConfigValues::real(const std::string& key, double& out, 
 
 std::optional<Error> SimConfigValues::boolean(const std::string& key, bool& out) const {
   if (!has(key)) return std::nullopt;
-  Result<bool> v = parse_bool(value(key));
+  Result<bool> v = config::parse_bool(value(key));
   if (!v) return bad(key, v.error());
   out = *v;
   return std::nullopt;
@@ -109,4 +109,4 @@ std::optional<Error> read_shared_sim_keys(const SimConfigValues& v, const Shared
   return std::nullopt;
 }
 
-}  // namespace csef::cli
+}  // namespace csef::study

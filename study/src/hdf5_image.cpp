@@ -2,7 +2,7 @@
 
 #include <hdf5_hl.h>
 
-namespace csef::cli {
+namespace csef::study {
 namespace {
 
 // An object creation property list (`cls`: file, group or dataset creation) that records no
@@ -89,4 +89,4 @@ hid_t create_group(hid_t loc, const char* name) {
   return g;
 }
 
-}  // namespace csef::cli
+}  // namespace csef::study

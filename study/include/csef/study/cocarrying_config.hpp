@@ -9,15 +9,16 @@
 #include <string>
 #include <vector>
 
-#include "csef/cli/bake_config.hpp"
+#include "csef/baker/bake_job.hpp"
+#include "csef/config/bake_config.hpp"
 #include "csef/runtime/result.hpp"
 #include "csef/sim/cocarrying.hpp"
 
-namespace csef::cli {
+namespace csef::study {
 
 struct CocarryingSubject {
   std::string name;         ///< [subject.<name>]
-  BakeConfig field;         ///< an arm = both, kind csef, upper_limb4 bake config
+  baker::BakeJob field;         ///< an arm = both, kind csef, upper_limb4 bake config
   double body_mass = 70.0;  ///< kg
   /// The torso origin (between the shoulders) in the robot's world frame (m) and the
   /// direction the subject faces (yaw about z, rad; pi: toward the robots along -x).
@@ -57,4 +58,4 @@ struct CocarryingConfig {
 bool is_cocarrying_config(const std::string& path);
 Result<CocarryingConfig> load_cocarrying_config(const std::string& path);
 
-}  // namespace csef::cli
+}  // namespace csef::study

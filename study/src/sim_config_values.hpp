@@ -12,10 +12,10 @@
 #include <utility>
 #include <vector>
 
-#include "csef/cli/parse.hpp"
+#include "csef/config/parse.hpp"
 #include "csef/sim/trial.hpp"
 
-namespace csef::cli {
+namespace csef::study {
 
 /// Per section kind of named sections ("subject" for [subject.NAME]): its keys, and the
 /// message listing them ("a subject has field, body_mass, ...").
@@ -45,7 +45,7 @@ class SimConfigValues {
   template <class Int>
   std::optional<Error> integer(const std::string& key, Int& out, long long lo, long long hi) const {
     if (!has(key)) return std::nullopt;
-    Result<long long> v = parse_integer(value(key), lo, hi);
+    Result<long long> v = config::parse_integer(value(key), lo, hi);
     if (!v) return bad(key, v.error());
     out = static_cast<Int>(*v);
     return std::nullopt;
@@ -55,7 +55,7 @@ class SimConfigValues {
   template <class Vector>
   std::optional<Error> vec(const std::string& key, Vector& out) const {
     if (!has(key)) return std::nullopt;
-    Result<std::vector<double>> v = parse_real_list(value(key));
+    Result<std::vector<double>> v = config::parse_real_list(value(key));
     if (!v) return bad(key, v.error());
     if (static_cast<long>(v->size()) != out.size())
       return bad(key, "needs " + std::to_string(out.size()) + " comma-separated numbers");
@@ -97,4 +97,4 @@ struct SharedSimOptions {
 std::optional<Error> read_shared_sim_keys(const SimConfigValues& values,
                                           const SharedSimOptions& to);
 
-}  // namespace csef::cli
+}  // namespace csef::study

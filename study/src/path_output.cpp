@@ -1,4 +1,4 @@
-#include "csef/cli/path_output.hpp"
+#include "csef/study/path_output.hpp"
 
 #include <cerrno>
 #include <cstdio>
@@ -10,8 +10,9 @@
 #include <hdf5_hl.h>
 
 #include "hdf5_image.hpp"
+#include "csef/study/figure_script.hpp"
 
-namespace csef::cli {
+namespace csef::study {
 
 std::string path_csv_header(int dof, int task_dim) {
   std::string h = "t";
@@ -98,4 +99,26 @@ Result<void> write_path_hdf5(metadata::ProductFiles& files, const std::string& p
   return write_text_to(staged.value(), *image, path);
 }
 
-}  // namespace csef::cli
+}  // namespace csef::study
+
+namespace csef::study {
+
+Result<void> write_plan_files(const std::string& prefix, const planner::Plan& plan, int dof,
+                              int task_dim, bool figure, const std::string& title) {
+  // CSV, HDF5 and figure all staged, then renamed into place together.
+  metadata::ProductFiles files;
+  if (Result<void> w = write_path_csv(files, prefix + ".csv", plan, dof, task_dim); !w) return w;
+  if (Result<void> w = write_path_hdf5(files, prefix + ".h5", plan, dof, task_dim); !w) return w;
+  if (figure) {
+    Result<std::string> png = files.stage(prefix + ".png");
+    if (!png) return make_error(png.error());
+    // The script reads the staged CSV (the other outputs are not in place yet).
+    Result<void> fig = run_figure_script("plot_plan.py",
+                                         {files.staged_path(prefix + ".csv"), png.value(),
+                                          std::to_string(dof), std::to_string(task_dim), title});
+    if (!fig) return make_error(files.in_target_terms(fig.error()));
+  }
+  return files.commit();
+}
+
+}  // namespace csef::study

@@ -14,7 +14,7 @@
 #include "csef/planner/plan.hpp"
 #include "csef/runtime/result.hpp"
 
-namespace csef::cli {
+namespace csef::study {
 
 /// Column names: t, q1..qn, x, y[, z], f_e (n = dof, the hand's task_dim coordinates).
 std::string path_csv_header(int dof, int task_dim);
@@ -28,6 +28,12 @@ Result<void> write_path_csv(metadata::ProductFiles& files, const std::string& pa
 Result<void> write_path_hdf5(metadata::ProductFiles& files, const std::string& path,
                              const planner::Plan& plan, int dof, int task_dim);
 
+/// The outputs of one planned path: PREFIX.csv, PREFIX.h5 and, when `figure`, PREFIX.png
+/// (tools/plot_plan.py, titled `title`), staged and renamed into place together. Errors are
+/// one line naming the file (or the figure script's failure).
+Result<void> write_plan_files(const std::string& prefix, const planner::Plan& plan, int dof,
+                              int task_dim, bool figure, const std::string& title);
+
 /// Writes `text` to `path` exactly (no staging: `path` is a staged or scratch path).
 /// Errors name `what` (the target the user asked for).
 Result<void> write_text_to(const std::string& path, const std::string& text,
@@ -38,4 +44,4 @@ Result<void> write_text_file(metadata::ProductFiles& files, const std::string& p
 /// One file on its own: staged, written and renamed into place. Errors name the path.
 Result<void> write_text_file(const std::string& path, const std::string& text);
 
-}  // namespace csef::cli
+}  // namespace csef::study

@@ -1,4 +1,4 @@
-#include "csef/cli/figure_script.hpp"
+#include "csef/study/figure_script.hpp"
 
 #include <cctype>
 #include <cstdio>
@@ -8,7 +8,7 @@
 
 #include <sys/wait.h>
 
-namespace csef::cli {
+namespace csef::study {
 
 namespace {
 namespace fs = std::filesystem;
@@ -73,4 +73,4 @@ Result<void> run_figure_script(const std::string& name, const std::vector<std::s
                     " failed: " + (last.empty() ? "exit " + std::to_string(code) : last));
 }
 
-}  // namespace csef::cli
+}  // namespace csef::study

@@ -11,7 +11,7 @@
 
 #include "csef/runtime/result.hpp"
 
-namespace csef::cli {
+namespace csef::study {
 
 /// Creates an empty in-memory file, lets `fill` write into it (true when all it wrote
 /// succeeded) and returns the finished file's bytes. The file records no object times (nor
@@ -34,4 +34,4 @@ bool write_int_dataset(hid_t loc, const char* name, const int* data, hsize_t n);
 /// A new group `name` under `loc`, or < 0 when HDF5 refuses; the caller closes it.
 hid_t create_group(hid_t loc, const char* name);
 
-}  // namespace csef::cli
+}  // namespace csef::study

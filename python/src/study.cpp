@@ -1,0 +1,81 @@
+// csef.study: the studies of csef::study (csef/study/table1.hpp, simulation.hpp), the same
+// library calls as `csef experiment table1` and `csef simulate`, with the same output files.
+#include <pybind11/stl.h>
+
+#include <optional>
+#include <sstream>
+#include <string>
+
+#include "bindings.hpp"
+#include "csef/study/experiment_config.hpp"
+#include "csef/study/table1.hpp"
+#ifdef CSEF_HAVE_SIM
+#include "csef/study/simulation.hpp"
+#endif
+
+namespace csef::python {
+namespace {
+
+py::dict table1(const std::string& config_path, const std::string& out,
+                std::optional<long long> random, std::optional<long long> seed, bool figures) {
+  Result<study::Table1Report> report = make_error("not run");
+  {
+    py::gil_scoped_release unlocked;
+    study::ExperimentConfig config = take(study::load_experiment_config(config_path));
+    // The tool's bounds for --random and --seed.
+    if (random && (*random < 0 || *random > 1000000))
+      throw py::value_error("random = " + std::to_string(*random) + ": must be in 0..1000000");
+    if (seed && (*seed < 0 || *seed > (1ll << 62)))
+      throw py::value_error("seed = " + std::to_string(*seed) + ": must be in 0..2^62");
+    if (random) config.random_cases = static_cast<int>(*random);
+    if (seed) config.seed = static_cast<std::uint64_t>(*seed);
+    study::Table1Options options;
+    options.figures = figures;
+    report = study::run_table1(config, out, options);
+  }
+  const study::Table1Report r = take(std::move(report));
+  py::dict d;
+  d["markdown"] = r.markdown;
+  d["random_cases"] = r.random_cases;
+  d["random_seconds"] = r.random_seconds;
+  d["files"] = r.files;
+  return d;
+}
+
+#ifdef CSEF_HAVE_SIM
+std::string simulate(const std::string& config_path, const std::string& out, bool figures) {
+  std::ostringstream lines;
+  Result<void> run = make_error("not run");
+  {
+    py::gil_scoped_release unlocked;
+    study::SimulationOptions options;
+    options.figures = figures;
+    run = study::run_simulation(config_path, out, options, lines);
+  }
+  check(run);
+  return lines.str();
+}
+#endif
+
+}  // namespace
+
+void bind_study(py::module_& m) {
+  py::module_ s = m.def_submodule(
+      "study", "The studies of csef::study: Table I and the closed-loop HRC simulations");
+  s.def("table1", &table1, py::arg("config"), py::arg("out"), py::arg("random") = py::none(),
+        py::arg("seed") = py::none(), py::arg("figures") = true,
+        "Runs the paper's Table I experiment of an experiment config (configs/table1_*.ini) "
+        "and writes table1.md, table1.csv, cases.csv, paths.csv, random.csv (and the figures) "
+        "into the folder out, as `csef experiment table1` does. random, seed: override the "
+        "config's random.count and random.seed. Returns {markdown, random_cases, "
+        "random_seconds (s), files}. Raises csef.Error with the tool's one-line message.");
+#ifdef CSEF_HAVE_SIM
+  s.def("simulate", &simulate, py::arg("config"), py::arg("out"), py::arg("figures") = true,
+        "Runs every trial of a scenario config (configs/sim_*.ini: guidance, drilling, "
+        "cocarrying) into the folder out (trials/*.h5, summary.md, summary.csv, series.csv, "
+        "figures), as `csef simulate` does, and returns the lines the tool prints. Raises "
+        "csef.Error with the tool's one-line message.");
+#endif
+}
+
+}  // namespace csef::python

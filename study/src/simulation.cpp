@@ -1,0 +1,18 @@
+#include "csef/study/simulation.hpp"
+
+namespace csef::study {
+
+Result<void> run_simulation(const std::string& config_path, const std::filesystem::path& dir,
+                            const SimulationOptions& options, std::ostream& out) {
+  // The bimanual co-carrying scenario has its own config and outputs.
+  if (is_cocarrying_config(config_path)) {
+    Result<CocarryingConfig> config = load_cocarrying_config(config_path);
+    if (!config) return make_error(config.error());
+    return run_cocarrying_study(*config, dir, options, out);
+  }
+  Result<SimConfig> config = load_sim_config(config_path);
+  if (!config) return make_error(config.error());
+  return run_single_arm_study(*config, dir, options, out);
+}
+
+}  // namespace csef::study
