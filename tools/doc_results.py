@@ -9,7 +9,8 @@ A results block in a docs page names the run it comes from:
 
 Kinds of block:
     simulate CONFIG reductions   the per-subject scores and reductions against PTP
-    simulate CONFIG summary      the per-subject mean +- sd table of summary.md
+    simulate CONFIG summary      the per-subject mean +- sd table of summary.md (and, for
+                                 co-carrying, its sentence on the grasp distance)
     simulate CONFIG table2       co-carrying: ours beside the paper's Table II, and reductions
     table1 CONFIG table          Table I (named cases; the timing row left out)
     table1 CONFIG random         the random cases' success rates (the timing column left out)
@@ -92,7 +93,10 @@ def block_text(runs, spec):
             return "\n".join(t[0]) + "\n\n" + "\n".join(t[1]) + "\n"
         t = tables((out / "summary.md").read_text())
         if part == "summary":
-            return "\n".join(t[0]) + "\n"
+            # The table, and co-carrying's sentence on the grasp distance.
+            notes = [l for l in (out / "summary.md").read_text().splitlines()
+                     if l.startswith("Grasp distance")]
+            return "\n".join(t[0]) + "\n" + "".join("\n" + l + "\n" for l in notes)
         if part == "reductions":
             return "\n".join(t[-1]) + "\n"
     else:

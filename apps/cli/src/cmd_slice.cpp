@@ -32,7 +32,7 @@ double unreachable_cut(const formats::FieldFile& file) {
   return top * (1.0 + 1e-6);
 }
 
-// The n x n slice over axes ax, ay through `at`, looked up with the runtime and streamed as
+// The n x n slice over axes ax, ay through `q`, looked up with the runtime and streamed as
 // CSV rows (4096^2 pixels are a GB of text); the range of the values at or below `cut`.
 std::pair<double, double> sample_slice(const runtime::AnyGrid& grid, int ax, int ay, int n,
                                        std::vector<double> q, double cut, std::ostream& csv) {
@@ -61,6 +61,72 @@ std::pair<double, double> sample_slice(const runtime::AnyGrid& grid, int ax, int
 Result<std::vector<double>> slice_point(const formats::FieldFile& file,
                                         const runtime::AnyGrid& grid, const po::variables_map& vm) {
   const int d = grid.dim();
+  std::vector<double> at(static_cast<std::size_t>(d));
+  for (int i = 0; i < d; ++i) at[i] = 0.5 * (grid.axes()[i].min + grid.axes()[i].max);
+  if (Result<std::vector<double>> q = metadata::numbers_attribute(file, metadata::kQOpt);
+      q && static_cast<int>(q->size()) == d)
+    at = *q;
+  if (vm.count("at")) {
+    Result<std::vector<double>> q = parse_real_list(vm["at"].as<std::string>());
+    if (!q || static_cast<int>(q->size()) != d)
+      return make_error("--at '" + vm["at"].as<std::string>() + "': need " + std::to_string(d) +
+                        " numbers");
+    at = *q;
+  }
+  return at;
+}
+
+// tools/plot_slice.py on the slice's CSV into the (staged) PNG.
+Result<void> draw_slice(const std::string& path, const formats::FieldFile& file, int ax, int ay,
+                        double cut, const std::string& csv_path, const std::string& png_path) {
+  std::ostringstream range;
+  range.precision(17);
+  range << (std::isfinite(cut) ? cut : -1.0);
+  const std::string title = path + ": " + file.value.long_name;
+  return run_figure_script(
+      "plot_slice.py", {csv_path, png_path, file.axes[ax].name + " (" + file.axes[ax].units + ")",
+                        file.axes[ay].name + " (" + file.axes[ay].units + ")",
+                        "value (" + file.value.units + ")", range.str(), title});
+}
+
+}  // namespace
+
+int run_slice(const Args& args, std::ostream& out, std::ostream& err) {
+  po::options_description desc("options");
+  desc.add_options()("file", po::value<std::string>()->required(), "baked field (.h5)")(
+      "axes", po::value<std::string>()->default_value("1,2"),
+      "the two axes of the slice (1-based)")(
+      "at", po::value<std::string>(),
+      "the point the slice passes through (default: q_opt, or the grid centre)")(
+      "png", po::value<std::string>(),
+      "write the slice as a PNG image (tools/plot_slice.py: python3, matplotlib)")(
+      "csv", po::value<std::string>(), "write the slice as CSV (x,y,value,gx,gy,status)")(
+      "pixels", po::value<std::string>()->default_value("400"), "image width and height");
+  po::positional_options_description pos;
+  pos.add("file", 1);
+  ParsedCommand p =
+      parse_command("slice", args, desc, pos, "FILE.h5 --png OUT.png [--csv OUT.csv]", out, err);
+  if (p.help) return kExitOk;
+  if (!p.ok) return kExitBadInput;
+  if (!p.vm.count("png") && !p.vm.count("csv"))
+    return err << "csef slice: give --png and/or --csv\n", kExitBadInput;
+  Result<long long> pixels = parse_integer(p.vm["pixels"].as<std::string>(), 8, 4096);
+  if (!pixels) return err << "csef slice: --pixels: " << pixels.error() << "\n", kExitBadInput;
+
+  const std::string path = p.vm["file"].as<std::string>();
+  Result<formats::FieldFile> file = load_field(path);
+  if (!file) return err << "csef slice: " << file.error() << "\n", kExitBadInput;
+  Result<runtime::AnyGrid> grid = formats::to_runtime_grid(file.value());
+  if (!grid) return err << "csef slice: " << path << ": " << grid.error() << "\n", kExitBadInput;
+  const int d = grid->dim();
+
+  Result<std::vector<int>> axes = parse_integer_list(p.vm["axes"].as<std::string>(), 1, d);
+  if (!axes || axes->size() != 2 || (*axes)[0] == (*axes)[1])
+    return err << "csef slice: --axes '" << p.vm["axes"].as<std::string>()
+               << "': need two different axes in 1.." << d << "\n",
+           kExitBadInput;
+  if (d < 2)
+    return err << "csef slice: " << path << ": a 1-D field has no 2-D slice\n", kExitBadInput;
   Result<std::vector<double>> at = slice_point(*file, *grid, p.vm);
   if (!at) return err << "csef slice: " << at.error() << "\n", kExitBadInput;
 
