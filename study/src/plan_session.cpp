@@ -5,6 +5,7 @@
 #include <variant>
 
 #include "csef/baker/bake_job.hpp"
+#include "csef/fields/model_registry.hpp"
 #include "csef/fields/tsef.hpp"
 #include "csef/formats/hdf5_io.hpp"
 #include "csef/metadata/attribute_names.hpp"
@@ -33,13 +34,21 @@ Result<planner::TsefGraph> tsef_graph(const formats::FieldFile& f) {
                                   q->components);
 }
 
-// Everything model-specific, held by the model's type.
+// Everything model-specific, held by the model's type (a KinematicModel).
 template <class Model>
 struct Typed {
-  static constexpr int kDof = planner::Arm<Model>::kDof;
-  static constexpr int kTask = planner::Arm<Model>::kTaskDim;
+  static constexpr int kDof = Model::kDof;
+  static constexpr int kTask = Model::kTaskDim;
   Model arm;
   planner::BakedQStar<kTask> q_star;
+};
+
+// A Typed<M> for each registered model M, in the registry's order (no list of models here).
+template <class Variant>
+struct TypedOf;
+template <class... Models>
+struct TypedOf<std::variant<Models...>> {
+  using type = std::variant<Typed<Models>...>;
 };
 
 struct PlanSession::State {
@@ -50,7 +59,7 @@ struct PlanSession::State {
   planner::AstarSearch search;
   fields::TsefDefinition definition;
   std::unique_ptr<fields::TsefSolver> ik;
-  std::variant<Typed<fields::PlanarArm2>, Typed<fields::UpperLimb4>> typed;
+  TypedOf<fields::ArmModel>::type typed;
 };
 
 PlanSession::PlanSession(std::unique_ptr<State> state) : s_(std::move(state)) {}
@@ -87,8 +96,8 @@ Result<std::unique_ptr<PlanSession>> PlanSession::create(const ExperimentConfig&
   s->ik = std::make_unique<fields::TsefSolver>(s->definition);
   if (!s->ik->ok()) return make_error(config.tsef.path + ": " + s->ik->error());
 
-  Result<void> built = std::visit(
-      [&](const auto& arm) -> Result<void> {
+  Result<void> built = fields::with_model(
+      s->definition.model, [&](const auto& arm) -> Result<void> {
         using M = std::decay_t<decltype(arm)>;
         using T = Typed<M>;
         std::array<runtime::Axis, T::kTask> axes;
@@ -101,8 +110,7 @@ Result<std::unique_ptr<PlanSession>> PlanSession::create(const ExperimentConfig&
                             "-D");
         s->typed = T{arm, std::move(q.value())};
         return {};
-      },
-      s->definition.model);
+      });
   if (!built) return make_error(built.error());
   return std::unique_ptr<PlanSession>(new PlanSession(std::move(s)));
 }
@@ -120,9 +128,8 @@ fields::TaskVector PlanSession::hand(const fields::JointVector& q) const noexcep
   return std::visit(
       [&](const auto& t) -> fields::TaskVector {
         using T = std::decay_t<decltype(t)>;
-        using A = planner::Arm<decltype(t.arm)>;
-        const typename A::Task p =
-            s_->definition.p0.template head<T::kTask>() + A::fk(t.arm, q.template head<T::kDof>());
+        const Eigen::Matrix<double, T::kTask, 1> p =
+            s_->definition.p0.template head<T::kTask>() + t.arm.fk(q.template head<T::kDof>());
         return planner::to_task_vector(p);
       },
       s_->typed);
