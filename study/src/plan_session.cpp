@@ -1,41 +1,31 @@
-#include "csef/cli/plan_session.hpp"
+#include "csef/study/plan_session.hpp"
 
 #include <array>
 #include <cmath>
 #include <variant>
 
 #include "csef/baker/bake_job.hpp"
+#include "csef/fields/model_registry.hpp"
 #include "csef/fields/tsef.hpp"
 #include "csef/formats/hdf5_io.hpp"
+#include "csef/metadata/attribute_names.hpp"
 #include "csef/metadata/job_files.hpp"
 #include "csef/planner/arm.hpp"
 #include "csef/planner/case2.hpp"
 #include "csef/planner/ptp_planner.hpp"
 #include "csef/planner/tsef_planner.hpp"
 
-namespace csef::cli {
+namespace csef::study {
 
-const char* to_string(PlannerKind kind) noexcept {
-  switch (kind) {
-    case PlannerKind::Csef:
-      return "csef";
-    case PlannerKind::Tsef:
-      return "tsef";
-    case PlannerKind::Ptp:
-      return "ptp";
-  }
-  return "unknown";
-}
-
-Result<PlannerKind> parse_planner(std::string_view text) {
-  for (PlannerKind k : kAllPlanners)
-    if (text == to_string(k)) return k;
+Result<planner::Method> parse_planner(std::string_view text) {
+  for (planner::Method k : kAllPlanners)
+    if (text == planner::to_string(k)) return k;
   return make_error("unknown planner '" + std::string(text) + "' (expected csef, tsef or ptp)");
 }
 
 Result<planner::TsefGraph> tsef_graph(const formats::FieldFile& f) {
-  const formats::Layer* reach = f.find_layer("reachable");
-  const formats::Layer* q = f.find_layer("q_star");
+  const formats::Layer* reach = f.find_layer(metadata::kLayerReachable);
+  const formats::Layer* q = f.find_layer(metadata::kLayerQStar);
   if (f.kind != "tsef" || !reach || !q)
     return make_error("not a TSEF file (kind tsef with layers value, reachable, q_star)");
   std::vector<runtime::Axis> axes;
@@ -44,13 +34,21 @@ Result<planner::TsefGraph> tsef_graph(const formats::FieldFile& f) {
                                   q->components);
 }
 
-// Everything model-specific, held by the model's type.
+// Everything model-specific, held by the model's type (a KinematicModel).
 template <class Model>
 struct Typed {
-  static constexpr int kDof = planner::Arm<Model>::kDof;
-  static constexpr int kTask = planner::Arm<Model>::kTaskDim;
+  static constexpr int kDof = Model::kDof;
+  static constexpr int kTask = Model::kTaskDim;
   Model arm;
   planner::BakedQStar<kTask> q_star;
+};
+
+// A Typed<M> for each registered model M, in the registry's order (no list of models here).
+template <class Variant>
+struct TypedOf;
+template <class... Models>
+struct TypedOf<std::variant<Models...>> {
+  using type = std::variant<Typed<Models>...>;
 };
 
 struct PlanSession::State {
@@ -61,7 +59,7 @@ struct PlanSession::State {
   planner::AstarSearch search;
   fields::TsefDefinition definition;
   std::unique_ptr<fields::TsefSolver> ik;
-  std::variant<Typed<fields::PlanarArm2>, Typed<fields::UpperLimb4>> typed;
+  TypedOf<fields::ArmModel>::type typed;
 };
 
 PlanSession::PlanSession(std::unique_ptr<State> state) : s_(std::move(state)) {}
@@ -98,8 +96,8 @@ Result<std::unique_ptr<PlanSession>> PlanSession::create(const ExperimentConfig&
   s->ik = std::make_unique<fields::TsefSolver>(s->definition);
   if (!s->ik->ok()) return make_error(config.tsef.path + ": " + s->ik->error());
 
-  Result<void> built = std::visit(
-      [&](const auto& arm) -> Result<void> {
+  Result<void> built = fields::with_model(
+      s->definition.model, [&](const auto& arm) -> Result<void> {
         using M = std::decay_t<decltype(arm)>;
         using T = Typed<M>;
         std::array<runtime::Axis, T::kTask> axes;
@@ -112,8 +110,7 @@ Result<std::unique_ptr<PlanSession>> PlanSession::create(const ExperimentConfig&
                             "-D");
         s->typed = T{arm, std::move(q.value())};
         return {};
-      },
-      s->definition.model);
+      });
   if (!built) return make_error(built.error());
   return std::unique_ptr<PlanSession>(new PlanSession(std::move(s)));
 }
@@ -131,9 +128,8 @@ fields::TaskVector PlanSession::hand(const fields::JointVector& q) const noexcep
   return std::visit(
       [&](const auto& t) -> fields::TaskVector {
         using T = std::decay_t<decltype(t)>;
-        using A = planner::Arm<decltype(t.arm)>;
-        const typename A::Task p =
-            s_->definition.p0.template head<T::kTask>() + A::fk(t.arm, q.template head<T::kDof>());
+        const Eigen::Matrix<double, T::kTask, 1> p =
+            s_->definition.p0.template head<T::kTask>() + t.arm.fk(q.template head<T::kDof>());
         return planner::to_task_vector(p);
       },
       s_->typed);
@@ -152,7 +148,7 @@ void PlanSession::random_case(std::mt19937_64& rng, fields::JointVector& start,
   target = hand(draw());
 }
 
-PlannedCase PlanSession::run(PlannerKind kind, const fields::JointVector& start,
+PlannedCase PlanSession::run(planner::Method kind, const fields::JointVector& start,
                              const fields::TaskVector& target, int repeats) {
   PlannedCase out;
   std::visit(
@@ -168,14 +164,20 @@ PlannedCase PlanSession::run(PlannerKind kind, const fields::JointVector& start,
         if (target.size() == P) p = target;
         auto once = [&] {
           switch (kind) {
-            case PlannerKind::Csef:
+            case planner::Method::Csef:
               return planner::plan_case2(grid, *s_->ik, planner::to_joint_vector(q0),
                                          planner::to_task_vector(p), s_->config.case2, &t.q_star);
-            case PlannerKind::Tsef:
+            case planner::Method::Tsef:
               return planner::plan_tsef(s_->graph, s_->search, t.arm, p0, q0, p,
                                         s_->config.tsef_planner);
-            case PlannerKind::Ptp:
+            case planner::Method::Ptp:
               break;
+            case planner::Method::CsefOnline: {
+              planner::Plan refused;
+              refused.status = planner::PlanStatus::InvalidInput;
+              refused.message = "csef_online is a closed-loop method, not a Table I planner";
+              return refused;
+            }
           }
           return planner::plan_ptp(grid, t.arm, p0, q0, p, s_->config.ptp);
         };
@@ -188,4 +190,4 @@ PlannedCase PlanSession::run(PlannerKind kind, const fields::JointVector& start,
   return out;
 }
 
-}  // namespace csef::cli
+}  // namespace csef::study
