@@ -1,8 +1,9 @@
 // The registry of kinematic models: the one place that knows which models exist and maps a
 // config's or a file's model name ("planar2", "upper_limb4") to the model. Everything else
-// reaches a model through ArmModel and the functions below, never by comparing names.
-// Adding a model (docs/extending.md): its type in ArmModel and one line in
-// model_registry.cpp; the shared property suite (tests/fields/test_models.cpp) then runs it.
+// reaches a model through ArmModel and the functions below (with_model for generic code,
+// model_as for code defined for one model), never by comparing names.
+// Adding a model (docs/extending.md): its type in CSEF_FIELDS_REGISTERED_MODELS and one line
+// in model_registry.cpp; the shared property suite (tests/fields/test_models.cpp) then runs it.
 #pragma once
 
 #include <span>
@@ -18,8 +19,26 @@
 
 namespace csef::fields {
 
+/// The registered model types, in registration order: X(type) once per model. It is the one
+/// list of them: ArmModel below is made from it, and so are the explicit instantiations of
+/// the generic algorithms that are compiled into the libraries (the planners,
+/// planner/src/*.cpp), so that a library built once holds every registered model. Adding a
+/// model is a line here and its entry in kModels (model_registry.cpp), in the same order.
+#define CSEF_FIELDS_REGISTERED_MODELS(X) \
+  X(::csef::fields::PlanarArm2)          \
+  X(::csef::fields::UpperLimb4)
+
+namespace detail {
+// std::variant of Ms... (the leading void absorbs the list's first comma).
+template <class Void, class... Ms>
+using VariantOfModels = std::variant<Ms...>;
+}  // namespace detail
+
+#define CSEF_FIELDS_COMMA_MODEL(M) , M
 /// A model of any registered type: a value, copied freely, visited without allocation.
-using ArmModel = std::variant<PlanarArm2, UpperLimb4>;
+using ArmModel =
+    detail::VariantOfModels<void CSEF_FIELDS_REGISTERED_MODELS(CSEF_FIELDS_COMMA_MODEL)>;
+#undef CSEF_FIELDS_COMMA_MODEL
 
 /// The one dispatch point on the model set: calls `f(m)` with the model held by `model` as
 /// its own C++ type (a KinematicModel), and returns what `f` returns (the same type for every
