@@ -2,7 +2,6 @@
 
 #include <chrono>
 #include <cmath>
-#include <variant>
 
 #include <Eigen/Core>
 #include <nlopt.hpp>
@@ -15,8 +14,7 @@
 namespace csef::planner {
 namespace {
 
-using Arm4 = Arm<fields::UpperLimb4>;
-using Joints4 = Arm4::Joints;
+using Joints4 = fields::UpperLimb4::Joints;
 using detail::Vec8;
 
 // Newton projections onto c = 0 after the QP step; each squares the error, so two or three
@@ -65,7 +63,7 @@ double qp_constraint(unsigned, const double* x, double* grad, void* data) {
 }
 
 std::string side_error(const fields::TsefSolver& ik, fields::Side want, const char* which) {
-  const auto* arm = std::get_if<fields::UpperLimb4>(&ik.definition().model);
+  const auto* arm = fields::model_as<fields::UpperLimb4>(ik.definition().model);
   if (!arm) {
     return std::string(which) + " arm: the solver's model is " + ik.definition().info().name +
            ", bimanual planning needs the 4-DoF upper limb";
@@ -163,8 +161,9 @@ BimanualPlan plan_bimanual(const runtime::Grid<4>& left_field, const fields::Tse
                   "or NaN, max_joint_speed > 0, min_duration >= 0");
   }
   Side l, r;
-  l.arm = &std::get<fields::UpperLimb4>(left_ik.definition().model);
-  r.arm = &std::get<fields::UpperLimb4>(right_ik.definition().model);
+  // side_error() above has checked that both solvers hold the upper limb.
+  l.arm = fields::model_as<fields::UpperLimb4>(left_ik.definition().model);
+  r.arm = fields::model_as<fields::UpperLimb4>(right_ik.definition().model);
   l.p0 = left_ik.definition().p0;
   r.p0 = right_ik.definition().p0;
   l.lo = lower_limits(*l.arm);
@@ -173,9 +172,9 @@ BimanualPlan plan_bimanual(const runtime::Grid<4>& left_field, const fields::Tse
   r.hi = upper_limits(*r.arm);
   Joints4 ql = q0_l;
   Joints4 qr = q0_r;
-  for (const std::string& e : {detail::check_limits(*l.arm, ql, "left start posture"),
-                               detail::check_limits(*r.arm, qr, "right start posture")}) {
-    if (!e.empty()) return finish(PlanStatus::InvalidInput, 0, "bimanual: " + e);
+  for (const Result<void>& e : {detail::check_limits(*l.arm, ql, "left start posture"),
+                                detail::check_limits(*r.arm, qr, "right start posture")}) {
+    if (!e) return finish(PlanStatus::InvalidInput, 0, "bimanual: " + e.error());
   }
   const double d = std::isnan(o.d_task) ? (r.hand(qr) - l.hand(ql)).norm() : o.d_task;
   out.d_task = d;

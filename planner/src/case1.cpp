@@ -25,26 +25,26 @@ namespace {
 constexpr double kCase1Progress = 1e-12;
 constexpr int kCase1StallSteps = 50;
 
-template <class Model>
-Plan case1(const runtime::Grid<Arm<Model>::kDof>& field, const Model& arm,
-           const fields::TaskVector& p0_in, const fields::JointVector& q0_in,
-           const Case1Options& o) {
-  using A = Arm<Model>;
-  constexpr int D = A::kDof;
-  typename A::Task p0;
-  const bool p0_ok = detail::read_p0<A::kTaskDim>(p0_in, p0);
-  detail::PlanBuilder<Model> b("csef_case1", arm, p0_ok ? p0 : A::Task::Zero());
+}  // namespace
+
+template <fields::KinematicModel M>
+Plan plan_case1(const runtime::Grid<M::kDof>& field, const M& arm, const fields::TaskVector& p0_in,
+                const fields::JointVector& q0_in, const Case1Options& o) {
+  constexpr int D = M::kDof;
+  typename M::Task p0;
+  const bool p0_ok = detail::read_p0<M::kTaskDim>(p0_in, p0);
+  detail::PlanBuilder<M> b("csef_case1", arm, p0_ok ? p0 : M::Task::Zero());
   if (!p0_ok)
     return b.finish(PlanStatus::InvalidInput, 0, "case 1: p0 must have task_dim finite entries");
-  if (const std::string e = detail::check_field(field); !e.empty()) {
-    return b.finish(PlanStatus::InvalidInput, 0, "case 1: " + e);
+  if (const Result<void> e = detail::check_field(field); !e) {
+    return b.finish(PlanStatus::InvalidInput, 0, "case 1: " + e.error());
   }
   if (q0_in.size() != D || !q0_in.allFinite()) {
     return b.finish(PlanStatus::InvalidInput, 0,
                     "case 1: start posture q0 " + detail::format_vector(q0_in) + " must have " +
                         std::to_string(D) + " finite entries (rad)");
   }
-  typename A::Joints w = A::Joints::Ones();
+  typename M::Joints w = M::Joints::Ones();
   if (o.weights.size() != 0) {
     if (o.weights.size() != D || !o.weights.allFinite() || (o.weights.array() <= 0.0).any()) {
       return b.finish(PlanStatus::InvalidInput, 0,
@@ -65,13 +65,13 @@ Plan case1(const runtime::Grid<Arm<Model>::kDof>& field, const Model& arm,
                     "case 1: timing needs max_joint_speed > 0 (rad/s) and min_duration >= 0 (s)");
   }
   b.set_timing(o.timing);
-  const typename A::Joints lo = lower_limits(arm);
-  const typename A::Joints hi = upper_limits(arm);
-  typename A::Joints q = q0_in;
-  if (const std::string e = detail::check_limits(arm, q, "start posture q0"); !e.empty()) {
-    return b.finish(PlanStatus::InvalidInput, 0, "case 1: " + e);
+  const typename M::Joints lo = lower_limits(arm);
+  const typename M::Joints hi = upper_limits(arm);
+  typename M::Joints q = q0_in;
+  if (const Result<void> e = detail::check_limits(arm, q, "start posture q0"); !e) {
+    return b.finish(PlanStatus::InvalidInput, 0, "case 1: " + e.error());
   }
-  const typename A::Joints w_inv = w.cwiseInverse();
+  const typename M::Joints w_inv = w.cwiseInverse();
 
   runtime::Sample<D> s = field.sample(q);
   // The flow moves a per step in the W metric: f_e(q0) / a steps plus the landing.
@@ -85,7 +85,7 @@ Plan case1(const runtime::Grid<Arm<Model>::kDof>& field, const Model& arm,
     if (s.value <= o.tolerance) return b.finish(PlanStatus::Reached, it);
     // W^-1 grad f_e is the gradient in u = W q, of unit norm for the exact CSEF; normalise
     // it anyway (the interpolated gradient is only close to unit) so |W dq| = a exactly.
-    const typename A::Joints g_u = w_inv.cwiseProduct(s.gradient);
+    const typename M::Joints g_u = w_inv.cwiseProduct(s.gradient);
     const double g_norm = g_u.norm();
     if (!(g_norm > 1e-12)) {
       return b.finish(PlanStatus::Stuck, it,
@@ -112,18 +112,11 @@ Plan case1(const runtime::Grid<Arm<Model>::kDof>& field, const Model& arm,
                       " steps without f_e <= " + std::to_string(o.tolerance));
 }
 
-}  // namespace
-
-Plan plan_case1(const runtime::Grid<2>& field, const fields::PlanarArm2& arm,
-                const fields::TaskVector& p0, const fields::JointVector& q0,
-                const Case1Options& options) {
-  return case1(field, arm, p0, q0, options);
-}
-
-Plan plan_case1(const runtime::Grid<4>& field, const fields::UpperLimb4& arm,
-                const fields::TaskVector& p0, const fields::JointVector& q0,
-                const Case1Options& options) {
-  return case1(field, arm, p0, q0, options);
-}
+// The library's instantiations: one per registered model.
+#define CSEF_PLANNER_INSTANTIATE_CASE1(M)                                                    \
+  template Plan plan_case1<M>(const runtime::Grid<M::kDof>&, const M&, const fields::TaskVector&, \
+                              const fields::JointVector&, const Case1Options&);
+CSEF_FIELDS_REGISTERED_MODELS(CSEF_PLANNER_INSTANTIATE_CASE1)
+#undef CSEF_PLANNER_INSTANTIATE_CASE1
 
 }  // namespace csef::planner

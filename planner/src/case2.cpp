@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
-#include <variant>
 
 #include <nlopt.hpp>
 
@@ -27,11 +26,6 @@ struct Target {
   fields::JointVector q;
   std::string message;
 };
-
-template <class Model>
-const Model* model_of(const fields::TsefSolver& ik) {
-  return std::get_if<Model>(&ik.definition().model);
-}
 
 // Nearest node of a baked q* layer at p; false when p is outside the grid's box (by more
 // than half a cell) or the node is unreachable.
@@ -82,16 +76,18 @@ bool refine(const fields::PlanarArm2& arm, const fields::CsefDefinition&, const 
   return std::isfinite(best);
 }
 
-// Upper limb: minimise f_e^2 / 2 on the self-motion manifold FK(q) = t from the seed by
-// NLopt's SLSQP (local, so it keeps the seed's branch and swivel arc).
-struct LimbProblem {
-  const fields::UpperLimb4* arm;
+// Any other model (the upper limb): minimise f_e^2 / 2 on the self-motion manifold FK(q) = t
+// from the seed by NLopt's SLSQP (local, so it keeps the seed's branch and swivel arc).
+template <fields::KinematicModel M>
+struct SelfMotionProblem {
+  const M* arm;
   const fields::CsefDefinition* field;
-  Eigen::Vector3d t;
+  typename M::Task t;
 };
 
-double limb_objective(unsigned n, const double* x, double* grad, void* data) {
-  const auto* pr = static_cast<const LimbProblem*>(data);
+template <fields::KinematicModel M>
+double self_motion_objective(unsigned n, const double* x, double* grad, void* data) {
+  const auto* pr = static_cast<const SelfMotionProblem<M>*>(data);
   fields::JointVector q(static_cast<Eigen::Index>(n));
   for (unsigned i = 0; i < n; ++i) q[i] = x[i];
   const fields::FieldSample s = fields::evaluate(*pr->field, q);
@@ -101,77 +97,75 @@ double limb_objective(unsigned n, const double* x, double* grad, void* data) {
   return 0.5 * s.value * s.value;
 }
 
-void limb_constraint(unsigned m, double* result, unsigned n, const double* x, double* grad,
-                     void* data) {
-  const auto* pr = static_cast<const LimbProblem*>(data);
-  const Eigen::Vector4d q(x[0], x[1], x[2], x[3]);
-  const Eigen::Vector3d r = pr->arm->fk(q) - pr->t;
+template <fields::KinematicModel M>
+void self_motion_constraint(unsigned m, double* result, unsigned n, const double* x, double* grad,
+                            void* data) {
+  const auto* pr = static_cast<const SelfMotionProblem<M>*>(data);
+  const typename M::Joints q = Eigen::Map<const typename M::Joints>(x);
+  const typename M::Task r = pr->arm->fk(q) - pr->t;
   for (unsigned i = 0; i < m; ++i) result[i] = r[i];
   if (grad) {
-    const Eigen::Matrix<double, 3, 4> j = pr->arm->jacobian(q);
+    const typename M::Jacobian j = pr->arm->jacobian(q);
     for (unsigned i = 0; i < m; ++i) {
       for (unsigned k = 0; k < n; ++k) grad[i * n + k] = j(i, k);
     }
   }
 }
 
-bool refine(const fields::UpperLimb4& arm, const fields::CsefDefinition& field,
-            const Eigen::Vector3d& t, fields::JointVector& q) {
-  LimbProblem pr{&arm, &field, t};
-  nlopt::opt opt(nlopt::LD_SLSQP, 4);
-  const Eigen::Vector4d lo = lower_limits(arm);
-  const Eigen::Vector4d hi = upper_limits(arm);
-  opt.set_lower_bounds(std::vector<double>(lo.data(), lo.data() + 4));
-  opt.set_upper_bounds(std::vector<double>(hi.data(), hi.data() + 4));
-  opt.set_min_objective(limb_objective, &pr);
-  opt.add_equality_mconstraint(limb_constraint, &pr, std::vector<double>(3, 1e-10));
+template <fields::KinematicModel M>
+bool refine(const M& arm, const fields::CsefDefinition& field, const typename M::Task& t,
+            fields::JointVector& q) {
+  constexpr int D = M::kDof;
+  SelfMotionProblem<M> pr{&arm, &field, t};
+  nlopt::opt opt(nlopt::LD_SLSQP, D);
+  const typename M::Joints lo = lower_limits(arm);
+  const typename M::Joints hi = upper_limits(arm);
+  opt.set_lower_bounds(std::vector<double>(lo.data(), lo.data() + D));
+  opt.set_upper_bounds(std::vector<double>(hi.data(), hi.data() + D));
+  opt.set_min_objective(self_motion_objective<M>, &pr);
+  opt.add_equality_mconstraint(self_motion_constraint<M>, &pr,
+                               std::vector<double>(M::kTaskDim, 1e-10));
   opt.set_xtol_abs(1e-10);
   opt.set_ftol_abs(1e-14);
   opt.set_maxeval(200);
-  std::vector<double> x(q.data(), q.data() + 4);
-  for (int i = 0; i < 4; ++i) x[i] = std::clamp(x[i], lo[i], hi[i]);
+  std::vector<double> x(q.data(), q.data() + D);
+  for (int i = 0; i < D; ++i) x[i] = std::clamp(x[i], lo[i], hi[i]);
   double f = 0.0;
   try {
     (void)opt.optimize(x, f);
   } catch (const std::exception&) {
     return false;  // NLopt signals failures (roundoff, invalid args) by exceptions
   }
-  const Eigen::Vector4d r(x[0], x[1], x[2], x[3]);
+  const typename M::Joints r = Eigen::Map<const typename M::Joints>(x.data());
   if (!r.allFinite() || (arm.fk(r) - t).norm() > kIkTolerance) return false;
   q = r;
   return true;
 }
 
-template <class Model, int T>
-Target solve_target(const fields::TsefSolver& ik, const fields::TaskVector& p,
-                    const BakedQStar<T>* baked) {
-  using A = Arm<Model>;
+// q_d for target p on ik's model `arm`.
+template <fields::KinematicModel M>
+Target solve_target(const M& arm, const fields::TsefSolver& ik, const fields::TaskVector& p,
+                    const BakedQStar<M::kTaskDim>* baked) {
+  using Task = typename M::Task;
   Target out;
-  const Model* arm = model_of<Model>(ik);
-  if (!arm) {
-    out.message = "the TSEF solver's model (" + ik.definition().info().name + ") has " +
-                  std::to_string(ik.definition().dof()) + " joints, the planner expects " +
-                  std::to_string(A::kDof);
-    return out;
-  }
   if (!ik.ok()) {
     out.message = "invalid TSEF definition: " + ik.error();
     return out;
   }
-  if (p.size() != A::kTaskDim || !p.allFinite()) {
-    out.message = "target p must have " + std::to_string(A::kTaskDim) + " finite entries (m)";
+  if (p.size() != M::kTaskDim || !p.allFinite()) {
+    out.message = "target p must have " + std::to_string(M::kTaskDim) + " finite entries (m)";
     return out;
   }
-  const typename A::Task pt = p;
-  const typename A::Task t = pt - typename A::Task(ik.definition().p0);
+  const Task pt = p;
+  const Task t = pt - Task(ik.definition().p0);
   if (baked) {
     fields::JointVector seed;
-    if (baked->joints.size() != static_cast<std::size_t>(A::kDof)) {
+    if (baked->joints.size() != static_cast<std::size_t>(M::kDof)) {
       out.message = "baked q* has " + std::to_string(baked->joints.size()) +
-                    " joint layers, the model has " + std::to_string(A::kDof);
+                    " joint layers, the model has " + std::to_string(M::kDof);
       return out;
     }
-    if (baked_seed(*baked, pt, seed) && refine(*arm, ik.definition().field, t, seed)) {
+    if (baked_seed(*baked, pt, seed) && refine(arm, ik.definition().field, t, seed)) {
       out.status = PlanStatus::Reached;
       out.q = seed;
       return out;
@@ -196,19 +190,18 @@ Target solve_target(const fields::TsefSolver& ik, const fields::TaskVector& p,
   return out;
 }
 
-template <class Model>
-Plan walk(const runtime::Grid<Arm<Model>::kDof>& field, const Model& arm,
-          const typename Arm<Model>::Task& p0, const fields::JointVector& q0_in,
-          const fields::JointVector& q_d_in, const Case2Options& o, const char* name,
-          const std::string& pre_error, PlanStatus pre_status,
-          const fields::TaskVector* p_target = nullptr) {
-  using A = Arm<Model>;
-  constexpr int D = A::kDof;
-  using J = typename A::Joints;
-  detail::PlanBuilder<Model> b(name, arm, p0);
+template <fields::KinematicModel M>
+Plan walk(const runtime::Grid<M::kDof>& field, const M& arm, const typename M::Task& p0,
+          const fields::JointVector& q0_in, const fields::JointVector& q_d_in,
+          const Case2Options& o, const char* name, const std::string& pre_error,
+          PlanStatus pre_status, const fields::TaskVector* p_target = nullptr) {
+  constexpr int D = M::kDof;
+  using J = typename M::Joints;
+  using Task = typename M::Task;
+  detail::PlanBuilder<M> b(name, arm, p0);
   if (!pre_error.empty()) return b.finish(pre_status, 0, "case 2: " + pre_error);
-  if (const std::string e = detail::check_field(field); !e.empty()) {
-    return b.finish(PlanStatus::InvalidInput, 0, "case 2: " + e);
+  if (const Result<void> e = detail::check_field(field); !e) {
+    return b.finish(PlanStatus::InvalidInput, 0, "case 2: " + e.error());
   }
   if (q0_in.size() != D || !q0_in.allFinite()) {
     return b.finish(PlanStatus::InvalidInput, 0,
@@ -237,11 +230,10 @@ Plan walk(const runtime::Grid<Arm<Model>::kDof>& field, const Model& arm,
   const J hi = upper_limits(arm);
   const J q_d = J(q_d_in).cwiseMax(lo).cwiseMin(hi);
   // The goal point: the caller's target (Case 2), else FK of the target posture.
-  const typename A::Task p =
-      p_target ? typename A::Task(*p_target) : typename A::Task(p0 + A::fk(arm, q_d));
+  const Task p = p_target ? Task(*p_target) : Task(p0 + arm.fk(q_d));
   J q = q0_in;
-  if (const std::string e = detail::check_limits(arm, q, "start posture q0"); !e.empty()) {
-    return b.finish(PlanStatus::InvalidInput, 0, "case 2: " + e);
+  if (const Result<void> e = detail::check_limits(arm, q, "start posture q0"); !e) {
+    return b.finish(PlanStatus::InvalidInput, 0, "case 2: " + e.error());
   }
   b.plan().q_target = to_joint_vector(q_d);
   // Each step closes at least ~0.3 a of the distance (docs/planner.md); 2 |q0 - q_d| / a
@@ -255,7 +247,7 @@ Plan walk(const runtime::Grid<Arm<Model>::kDof>& field, const Model& arm,
   double best = dist;
   int stalled = 0;
   for (int it = 0;; ++it) {
-    if (dist <= o.tol_rad && (p0 + A::fk(arm, q) - p).norm() <= o.tol_m) {
+    if (dist <= o.tol_rad && (p0 + arm.fk(q) - p).norm() <= o.tol_m) {
       return b.finish(PlanStatus::Reached, it);
     }
     if (it == o.max_iterations) {
@@ -279,31 +271,13 @@ Plan walk(const runtime::Grid<Arm<Model>::kDof>& field, const Model& arm,
   }
 }
 
-template <class Model, int T>
-Plan case2(const runtime::Grid<Arm<Model>::kDof>& field, const fields::TsefSolver& ik,
-           const fields::JointVector& q0, const fields::TaskVector& p, const Case2Options& o,
-           const BakedQStar<T>* baked) {
-  using A = Arm<Model>;
-  const auto start = std::chrono::steady_clock::now();
-  const Target target = solve_target<Model, T>(ik, p, baked);
-  const Model* arm = model_of<Model>(ik);
-  static const Model kFallback{};  // only to label an InvalidInput plan
-  typename A::Task p0 = A::Task::Zero();
-  if (arm && ik.definition().p0.size() == A::kTaskDim) p0 = ik.definition().p0;
-  const fields::JointVector q_d =
-      target.status == PlanStatus::Reached ? target.q : fields::JointVector::Zero(A::kDof);
-  Plan plan = walk<Model>(field, arm ? *arm : kFallback, p0, q0, q_d, o, "csef_case2",
-                          target.status == PlanStatus::Reached ? std::string() : target.message,
-                          target.status, target.status == PlanStatus::Reached ? &p : nullptr);
-  // Include the target-posture solve in the planner's time.
-  plan.wall_time_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  return plan;
-}
+}  // namespace
 
-template <int T>
-Result<BakedQStar<T>> make_baked(const std::array<runtime::Axis, T>& axes, std::vector<float> value,
-                                 const std::vector<float>& q_star, int dof, double penalty) {
+template <std::size_t N>
+Result<BakedQStar<static_cast<int>(N)>> make_baked_q_star(
+    const std::array<runtime::Axis, N>& axes, std::vector<float> value,
+    const std::vector<float>& q_star, int dof, double penalty) {
+  constexpr int T = static_cast<int>(N);
   if (dof < 1 || dof > fields::kMaxDof) {
     return make_error("baked q*: dof " + std::to_string(dof) + " must be 1..7");
   }
@@ -333,75 +307,103 @@ Result<BakedQStar<T>> make_baked(const std::array<runtime::Axis, T>& axes, std::
   return out;
 }
 
-}  // namespace
 
-Result<BakedQStar<2>> make_baked_q_star(const std::array<runtime::Axis, 2>& axes,
-                                        std::vector<float> value, const std::vector<float>& q_star,
-                                        int dof, double penalty) {
-  return make_baked<2>(axes, std::move(value), q_star, dof, penalty);
+// One per task dimension (not per model: any model of that task dimension shares it).
+#define CSEF_PLANNER_INSTANTIATE_BAKED_Q_STAR(T)                                     \
+  template Result<BakedQStar<T>> make_baked_q_star<T>(const std::array<runtime::Axis, T>&, \
+                                                      std::vector<float>,                  \
+                                                      const std::vector<float>&, int, double);
+CSEF_PLANNER_INSTANTIATE_BAKED_Q_STAR(1)
+CSEF_PLANNER_INSTANTIATE_BAKED_Q_STAR(2)
+CSEF_PLANNER_INSTANTIATE_BAKED_Q_STAR(3)
+#undef CSEF_PLANNER_INSTANTIATE_BAKED_Q_STAR
+static_assert(fields::kMaxTaskDim == 3, "make_baked_q_star: instantiate every task dimension");
+
+namespace detail {
+
+std::string model_mismatch(const fields::TsefSolver& ik, int field_dof, int bake_dim) {
+  const fields::TsefDefinition& def = ik.definition();
+  if (field_dof > 0) {
+    return "the TSEF solver's model (" + def.info().name + ") has " +
+           std::to_string(def.dof()) + " joints, the planner expects " +
+           std::to_string(field_dof);
+  }
+  return "the TSEF solver's model (" + def.info().name + ") has " +
+         std::to_string(def.task_dim()) + " task axes, the baked q* " + std::to_string(bake_dim);
 }
 
-Result<BakedQStar<3>> make_baked_q_star(const std::array<runtime::Axis, 3>& axes,
-                                        std::vector<float> value, const std::vector<float>& q_star,
-                                        int dof, double penalty) {
-  return make_baked<3>(axes, std::move(value), q_star, dof, penalty);
+Plan case2_mismatch(const fields::TsefSolver& ik, int field_dof, int bake_dim) {
+  Plan plan;
+  plan.planner = "csef_case2";
+  plan.status = PlanStatus::InvalidInput;
+  plan.message = "case 2: " + model_mismatch(ik, field_dof, bake_dim);
+  return plan;
 }
+
+template <fields::KinematicModel M>
+Result<fields::JointVector> target_posture_for(const M& arm, const fields::TsefSolver& ik,
+                                               const fields::TaskVector& p,
+                                               const BakedQStar<M::kTaskDim>* baked) {
+  Target t = solve_target(arm, ik, p, baked);
+  if (t.status != PlanStatus::Reached) return make_error(t.message);
+  return t.q;
+}
+
+template <fields::KinematicModel M>
+Plan plan_case2_for(const M& arm, const runtime::Grid<M::kDof>& field,
+                    const fields::TsefSolver& ik, const fields::JointVector& q0,
+                    const fields::TaskVector& p, const Case2Options& o,
+                    const BakedQStar<M::kTaskDim>* baked) {
+  const auto start = std::chrono::steady_clock::now();
+  const Target target = solve_target(arm, ik, p, baked);
+  typename M::Task p0 = M::Task::Zero();
+  if (ik.definition().p0.size() == M::kTaskDim) p0 = ik.definition().p0;
+  const bool reached = target.status == PlanStatus::Reached;
+  const fields::JointVector q_d = reached ? target.q : fields::JointVector::Zero(M::kDof);
+  Plan plan = walk<M>(field, arm, p0, q0, q_d, o, "csef_case2",
+                      reached ? std::string() : target.message, target.status,
+                      reached ? &p : nullptr);
+  // Include the target-posture solve in the planner's time.
+  plan.wall_time_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return plan;
+}
+
+}  // namespace detail
 
 Result<fields::JointVector> target_posture(const fields::TsefSolver& ik,
                                            const fields::TaskVector& p) {
-  // The solver's model picks the task dimension; no bake either way.
-  if (std::holds_alternative<fields::UpperLimb4>(ik.definition().model)) {
-    return target_posture(ik, p, static_cast<const BakedQStar<3>*>(nullptr));
-  }
-  return target_posture(ik, p, static_cast<const BakedQStar<2>*>(nullptr));
+  // No bake: the solver's model alone decides.
+  return fields::with_model(ik.definition().model, [&]<class M>(const M& arm) {
+    return detail::target_posture_for(arm, ik, p,
+                                      static_cast<const BakedQStar<M::kTaskDim>*>(nullptr));
+  });
 }
 
-Result<fields::JointVector> target_posture(const fields::TsefSolver& ik,
-                                           const fields::TaskVector& p,
-                                           const BakedQStar<2>* baked) {
-  Target t = solve_target<fields::PlanarArm2, 2>(ik, p, baked);
-  if (t.status != PlanStatus::Reached) return make_error(t.message);
-  return t.q;
-}
-
-Result<fields::JointVector> target_posture(const fields::TsefSolver& ik,
-                                           const fields::TaskVector& p,
-                                           const BakedQStar<3>* baked) {
-  Target t = solve_target<fields::UpperLimb4, 3>(ik, p, baked);
-  if (t.status != PlanStatus::Reached) return make_error(t.message);
-  return t.q;
-}
-
-Plan plan_case2(const runtime::Grid<2>& field, const fields::TsefSolver& ik,
-                const fields::JointVector& q0, const fields::TaskVector& p,
-                const Case2Options& options, const BakedQStar<2>* baked) {
-  return case2<fields::PlanarArm2, 2>(field, ik, q0, p, options, baked);
-}
-
-Plan plan_case2(const runtime::Grid<4>& field, const fields::TsefSolver& ik,
-                const fields::JointVector& q0, const fields::TaskVector& p,
-                const Case2Options& options, const BakedQStar<3>* baked) {
-  return case2<fields::UpperLimb4, 3>(field, ik, q0, p, options, baked);
-}
-
-Plan plan_to_posture(const runtime::Grid<2>& field, const fields::PlanarArm2& arm,
+template <fields::KinematicModel M>
+Plan plan_to_posture(const runtime::Grid<M::kDof>& field, const M& arm,
                      const fields::TaskVector& p0, const fields::JointVector& q0,
                      const fields::JointVector& q_d, const Case2Options& options) {
-  Eigen::Vector2d p;
-  const bool ok = detail::read_p0<2>(p0, p);
-  return walk<fields::PlanarArm2>(field, arm, ok ? p : Eigen::Vector2d::Zero(), q0, q_d, options,
-                                  "csef_posture", ok ? "" : "p0 must have 2 finite entries (m)",
-                                  PlanStatus::InvalidInput);
+  typename M::Task p;
+  const bool ok = detail::read_p0<M::kTaskDim>(p0, p);
+  return walk<M>(field, arm, ok ? p : M::Task::Zero(), q0, q_d, options, "csef_posture",
+                 ok ? "" : "p0 must have " + std::to_string(M::kTaskDim) + " finite entries (m)",
+                 PlanStatus::InvalidInput);
 }
 
-Plan plan_to_posture(const runtime::Grid<4>& field, const fields::UpperLimb4& arm,
-                     const fields::TaskVector& p0, const fields::JointVector& q0,
-                     const fields::JointVector& q_d, const Case2Options& options) {
-  Eigen::Vector3d p;
-  const bool ok = detail::read_p0<3>(p0, p);
-  return walk<fields::UpperLimb4>(field, arm, ok ? p : Eigen::Vector3d::Zero(), q0, q_d, options,
-                                  "csef_posture", ok ? "" : "p0 must have 3 finite entries (m)",
-                                  PlanStatus::InvalidInput);
-}
+// The library's instantiations: one per registered model.
+#define CSEF_PLANNER_INSTANTIATE_CASE2(M)                                                     \
+  template Result<fields::JointVector> detail::target_posture_for<M>(                         \
+      const M&, const fields::TsefSolver&, const fields::TaskVector&,                         \
+      const BakedQStar<M::kTaskDim>*);                                                        \
+  template Plan detail::plan_case2_for<M>(const M&, const runtime::Grid<M::kDof>&,            \
+                                          const fields::TsefSolver&, const fields::JointVector&, \
+                                          const fields::TaskVector&, const Case2Options&,      \
+                                          const BakedQStar<M::kTaskDim>*);                    \
+  template Plan plan_to_posture<M>(const runtime::Grid<M::kDof>&, const M&,                   \
+                                   const fields::TaskVector&, const fields::JointVector&,     \
+                                   const fields::JointVector&, const Case2Options&);
+CSEF_FIELDS_REGISTERED_MODELS(CSEF_PLANNER_INSTANTIATE_CASE2)
+#undef CSEF_PLANNER_INSTANTIATE_CASE2
 
 }  // namespace csef::planner

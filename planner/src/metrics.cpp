@@ -14,34 +14,37 @@ bool finite_plan(const Plan& plan, int dof) {
   return true;
 }
 
-template <class Model>
-PathMetrics evaluate(const Plan& plan, const fields::CsefDefinition& analytic, const Model& model,
-                     const fields::TaskVector& p0_in, const fields::TaskVector& target,
-                     const MetricTolerances& tol) {
-  using A = Arm<Model>;
-  PathMetrics m;
-  if (plan.q.empty() || !finite_plan(plan, A::kDof) || analytic.dim() != A::kDof) return m;
-  typename A::Task p0 = A::Task::Zero();
-  if (p0_in.size() == A::kTaskDim) p0 = p0_in;
-  const bool has_target = target.size() == A::kTaskDim && target.allFinite();
+}  // namespace
 
-  const typename A::Joints lo = lower_limits(model);
-  const typename A::Joints hi = upper_limits(model);
+template <fields::KinematicModel M>
+PathMetrics evaluate_path(const Plan& plan, const fields::CsefDefinition& analytic,
+                          const M& model, const fields::TaskVector& p0_in,
+                          const fields::TaskVector& target, const MetricTolerances& tol) {
+  using Joints = typename M::Joints;
+  using Task = typename M::Task;
+  PathMetrics m;
+  if (plan.q.empty() || !finite_plan(plan, M::kDof) || analytic.dim() != M::kDof) return m;
+  Task p0 = Task::Zero();
+  if (p0_in.size() == M::kTaskDim) p0 = p0_in;
+  const bool has_target = target.size() == M::kTaskDim && target.allFinite();
+
+  const Joints lo = lower_limits(model);
+  const Joints hi = upper_limits(model);
   m.waypoints = static_cast<int>(plan.q.size());
   m.within_limits = true;
   double sum = 0.0;
-  typename A::Task prev_hand = A::Task::Zero();
+  Task prev_hand = Task::Zero();
   for (std::size_t k = 0; k < plan.q.size(); ++k) {
-    const typename A::Joints q = plan.q[k];
+    const Joints q = plan.q[k];
     const double f = fields::evaluate(analytic, plan.q[k]).value;
     sum += f;
     m.max_f_e = k == 0 ? f : std::max(m.max_f_e, f);
-    const typename A::Task hand = p0 + A::fk(model, q);
+    const Task hand = p0 + model.fk(q);
     if (((q - lo).array() < -tol.joint_limit).any() || ((q - hi).array() > tol.joint_limit).any()) {
       m.within_limits = false;
     }
     if (k > 0) {
-      const typename A::Joints prev_q = plan.q[k - 1];
+      const Joints prev_q = plan.q[k - 1];
       m.cartesian_length += (hand - prev_hand).norm();
       m.joint_length += (q - prev_q).norm();
       const double step = (q - prev_q).cwiseAbs().maxCoeff();
@@ -54,7 +57,7 @@ PathMetrics evaluate(const Plan& plan, const fields::CsefDefinition& analytic, c
   }
   m.avg_f_e = sum / static_cast<double>(plan.q.size());
   if (has_target) {
-    m.final_error_m = (prev_hand - typename A::Task(target)).norm();
+    m.final_error_m = (prev_hand - Task(target)).norm();
     m.reached = m.final_error_m <= tol.target_m;
   } else {
     m.reached = plan.reached();
@@ -63,18 +66,20 @@ PathMetrics evaluate(const Plan& plan, const fields::CsefDefinition& analytic, c
   return m;
 }
 
-}  // namespace
-
 PathMetrics evaluate_path(const Plan& plan, const fields::CsefDefinition& analytic,
-                          const fields::PlanarArm2& model, const fields::TaskVector& p0,
+                          const fields::ArmModel& model, const fields::TaskVector& p0,
                           const fields::TaskVector& target, const MetricTolerances& tol) {
-  return evaluate(plan, analytic, model, p0, target, tol);
+  return fields::with_model(model, [&](const auto& m) {
+    return evaluate_path(plan, analytic, m, p0, target, tol);
+  });
 }
 
-PathMetrics evaluate_path(const Plan& plan, const fields::CsefDefinition& analytic,
-                          const fields::UpperLimb4& model, const fields::TaskVector& p0,
-                          const fields::TaskVector& target, const MetricTolerances& tol) {
-  return evaluate(plan, analytic, model, p0, target, tol);
-}
+// The library's instantiations: one per registered model.
+#define CSEF_PLANNER_INSTANTIATE_METRICS(M)                                                  \
+  template PathMetrics evaluate_path<M>(const Plan&, const fields::CsefDefinition&, const M&, \
+                                        const fields::TaskVector&, const fields::TaskVector&, \
+                                        const MetricTolerances&);
+CSEF_FIELDS_REGISTERED_MODELS(CSEF_PLANNER_INSTANTIATE_METRICS)
+#undef CSEF_PLANNER_INSTANTIATE_METRICS
 
 }  // namespace csef::planner

@@ -7,32 +7,31 @@
 #include <sstream>
 #include <string>
 
+#include "csef/fields/kinematic_model.hpp"
 #include "csef/planner/arm.hpp"
 #include "csef/planner/plan.hpp"
 #include "csef/runtime/grid.hpp"
+#include "csef/runtime/result.hpp"
 
 namespace csef::planner::detail {
 
-template <class Model>
+template <fields::KinematicModel M>
 class PlanBuilder {
  public:
-  using A = Arm<Model>;
-  static constexpr int D = A::kDof;
-
-  PlanBuilder(const char* name, const Model& arm, const typename A::Task& p0)
+  PlanBuilder(const char* name, const M& arm, const typename M::Task& p0)
       : arm_(arm), p0_(p0), start_(std::chrono::steady_clock::now()) {
     plan_.planner = name;
   }
 
-  void add(const typename A::Joints& q, double f_e) {
+  void add(const typename M::Joints& q, double f_e) {
     plan_.q.push_back(to_joint_vector(q));
-    plan_.hand.push_back(to_task_vector<A::kTaskDim>(p0_ + A::fk(arm_, q)));
+    plan_.hand.push_back(to_task_vector<M::kTaskDim>(p0_ + arm_.fk(q)));
     plan_.f_e.push_back(f_e);
   }
 
   /// As add(), with the waypoint's own time stamp t (s), for a planner that times its path
   /// itself (PTP: the hand's minimum-jerk clock); finish() then keeps these stamps.
-  void add(const typename A::Joints& q, double f_e, double t) {
+  void add(const typename M::Joints& q, double f_e, double t) {
     add(q, f_e);
     plan_.time.push_back(t);
   }
@@ -65,8 +64,8 @@ class PlanBuilder {
   Plan& plan() { return plan_; }
 
  private:
-  const Model& arm_;
-  typename A::Task p0_;
+  const M& arm_;
+  typename M::Task p0_;
   std::chrono::steady_clock::time_point start_;
   Plan plan_;
   TimingOptions timing_;
@@ -91,23 +90,24 @@ bool read_p0(const fields::TaskVector& p0, Eigen::Matrix<double, T, 1>& out) {
   return true;
 }
 
-/// Checks that a baked CSEF covers the model's joints: one axis per joint (rad).
+/// Checks that a baked CSEF is loaded (its D axes are the model's joints, rad, by type);
+/// the error is one line.
 template <int D>
-std::string check_field(const runtime::Grid<D>& field) {
-  if (field.empty()) return "the baked CSEF grid is empty";
+Result<void> check_field(const runtime::Grid<D>& field) {
+  if (field.empty()) return make_error("the baked CSEF grid is empty");
   return {};
 }
 
 std::string format_vector(const fields::JointVector& v);
 
-/// Empty when lo <= q <= hi (Omega_0, rad); else one line naming the first joint outside its
-/// limits, e.g. "start posture q0: joint 2 (q2) = 3.5 rad is outside its limits [-3.1, 3.1]
+/// Succeeds when lo <= q <= hi (Omega_0, rad); else fails with one line naming the first
+/// joint outside its limits, e.g. "start posture q0: joint 2 (q2) = 3.5 rad is outside its limits [-3.1, 3.1]
 /// rad". The offline planners reject such a start rather than clamp it: a plan that silently
 /// started elsewhere would not begin where the human is.
-template <class Model>
-std::string check_limits(const Model& arm, const typename Arm<Model>::Joints& q, const char* what) {
+template <fields::KinematicModel M>
+Result<void> check_limits(const M& arm, const typename M::Joints& q, const char* what) {
   const fields::ModelInfo& info = arm.info();
-  for (int j = 0; j < Arm<Model>::kDof; ++j) {
+  for (int j = 0; j < M::kDof; ++j) {
     if (q[j] >= info.lower[j] && q[j] <= info.upper[j]) continue;
     std::ostringstream s;
     s << what << ": joint " << j + 1;
@@ -115,7 +115,7 @@ std::string check_limits(const Model& arm, const typename Arm<Model>::Joints& q,
       s << " (" << info.joint_names[j] << ')';
     s << " = " << q[j] << " rad is outside its limits [" << info.lower[j] << ", " << info.upper[j]
       << "] rad";
-    return s.str();
+    return make_error(s.str());
   }
   return {};
 }

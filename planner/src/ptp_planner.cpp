@@ -19,12 +19,22 @@ std::string vec(const Eigen::VectorXd& v) {
   return s;
 }
 
-template <class Model>
-Plan ptp(const runtime::Grid<Arm<Model>::kDof>& field, const Model& arm, const ClosestIk<Model>& ik,
-         const typename Arm<Model>::Task& p0, const typename Arm<Model>::Joints& q0,
-         const typename Arm<Model>::Task& target, const PtpOptions& o) {
-  using A = Arm<Model>;
-  detail::PlanBuilder<Model> b("ptp_minjerk", arm, p0);
+}  // namespace
+
+template <fields::KinematicModel M>
+Plan plan_ptp(const runtime::Grid<M::kDof>& field, const M& arm, const typename M::Task& p0,
+              const typename M::Joints& q0, const typename M::Task& target, const PtpOptions& o) {
+  if constexpr (ClosestIk<M>::kSwivelSampled) {
+    // Checked before anything else, as a plan with the default status and no waypoints.
+    if (!(o.swivel_samples >= 16 && o.swivel_samples <= 1024)) {
+      Plan plan;
+      plan.planner = "ptp_minjerk";
+      plan.message = "ptp options: swivel_samples must be in 16..1024";
+      return plan;
+    }
+  }
+  const ClosestIk<M> ik(arm, o.swivel_samples);
+  detail::PlanBuilder<M> b("ptp_minjerk", arm, p0);
   auto fail = [&](PlanStatus s, std::string why) { return b.finish(s, 0, std::move(why)); };
   if (!q0.allFinite())
     return fail(PlanStatus::InvalidInput, "start posture has NaN/inf: " + vec(q0));
@@ -37,11 +47,11 @@ Plan ptp(const runtime::Grid<Arm<Model>::kDof>& field, const Model& arm, const C
                 "ptp options: need waypoints in 2..1000000, max_hand_speed > 0, "
                 "min_duration >= 0, jump_rad > 0");
   if (field.empty()) return fail(PlanStatus::InvalidInput, "the CSEF grid is empty");
-  const typename A::Joints lo = lower_limits(arm), hi = upper_limits(arm);
+  const typename M::Joints lo = lower_limits(arm), hi = upper_limits(arm);
   if ((q0.array() < lo.array() - 1e-9).any() || (q0.array() > hi.array() + 1e-9).any())
     return fail(PlanStatus::InvalidInput,
                 "start posture " + vec(q0) + " is outside the joint limits");
-  const typename A::Task x0 = p0 + A::fk(arm, q0);
+  const typename M::Task x0 = p0 + arm.fk(q0);
   if (!ik(target - p0, q0).found)
     return fail(PlanStatus::Unreachable, "target " + vec(target) + " is out of reach");
 
@@ -52,14 +62,15 @@ Plan ptp(const runtime::Grid<Arm<Model>::kDof>& field, const Model& arm, const C
   const auto n = static_cast<std::size_t>(o.waypoints);
   b.reserve(n);
   b.add(q0, field.sample(q0).value, 0.0);
-  typename A::Joints q = q0;
+  typename M::Joints q = q0;
   int branch = ik.branch_of(q0);
   std::vector<int>& jumps = b.plan().branch_jumps;
   const fields::TaskVector a = to_task_vector(x0), bv = to_task_vector(target);
   for (std::size_t k = 1; k < n; ++k) {
     const double t = T * static_cast<double>(k) / static_cast<double>(n - 1);
-    const typename A::Task x = min_jerk_state(a, bv, T, t).position.template head<A::kTaskDim>();
-    const IkChoice<A::kDof> c = ik(x - p0, q);
+    const typename M::Task x =
+        min_jerk_state(a, bv, T, t).position.template head<M::kTaskDim>();
+    const IkChoice<M::kDof> c = ik(x - p0, q);
     if (!c.found) {
       return b.finish(
           PlanStatus::Unreachable, static_cast<int>(k),
@@ -78,25 +89,11 @@ Plan ptp(const runtime::Grid<Arm<Model>::kDof>& field, const Model& arm, const C
   return b.finish(PlanStatus::BranchJump, o.waypoints, why);
 }
 
-}  // namespace
-
-Plan plan_ptp(const runtime::Grid<2>& field, const fields::PlanarArm2& arm,
-              const Eigen::Vector2d& p0, const Eigen::Vector2d& q0, const Eigen::Vector2d& target,
-              const PtpOptions& options) {
-  return ptp(field, arm, ClosestIk<fields::PlanarArm2>(arm), p0, q0, target, options);
-}
-
-Plan plan_ptp(const runtime::Grid<4>& field, const fields::UpperLimb4& arm,
-              const Eigen::Vector3d& p0, const Eigen::Vector4d& q0, const Eigen::Vector3d& target,
-              const PtpOptions& options) {
-  if (!(options.swivel_samples >= 16 && options.swivel_samples <= 1024)) {
-    Plan plan;
-    plan.planner = "ptp_minjerk";
-    plan.message = "ptp options: swivel_samples must be in 16..1024";
-    return plan;
-  }
-  return ptp(field, arm, ClosestIk<fields::UpperLimb4>(arm, options.swivel_samples), p0, q0, target,
-             options);
-}
+// The library's instantiations: one per registered model.
+#define CSEF_PLANNER_INSTANTIATE_PTP(M)                                                   \
+  template Plan plan_ptp<M>(const runtime::Grid<M::kDof>&, const M&, const M::Task&,         \
+                            const M::Joints&, const M::Task&, const PtpOptions&);
+CSEF_FIELDS_REGISTERED_MODELS(CSEF_PLANNER_INSTANTIATE_PTP)
+#undef CSEF_PLANNER_INSTANTIATE_PTP
 
 }  // namespace csef::planner

@@ -9,16 +9,13 @@
 
 namespace csef::planner {
 
-namespace {
-
-template <class Model>
-Plan tsef(const TsefGraph& g, AstarSearch& search, const Model& arm,
-          const typename Arm<Model>::Task& p0, const typename Arm<Model>::Joints& q0,
-          const typename Arm<Model>::Task& target, const TsefPlannerOptions& o) {
-  using A = Arm<Model>;
-  using Joints = typename A::Joints;
-  using Task = typename A::Task;
-  detail::PlanBuilder<Model> b("tsef_astar", arm, p0);
+template <fields::KinematicModel M>
+Plan plan_tsef(const TsefGraph& g, AstarSearch& search, const M& arm, const typename M::Task& p0,
+               const typename M::Joints& q0, const typename M::Task& target,
+               const TsefPlannerOptions& o) {
+  using Joints = typename M::Joints;
+  using Task = typename M::Task;
+  detail::PlanBuilder<M> b("tsef_astar", arm, p0);
   int iterations = 0;
   auto finish = [&](PlanStatus s, std::string why) {
     return b.finish(s, iterations, std::move(why));
@@ -29,16 +26,16 @@ Plan tsef(const TsefGraph& g, AstarSearch& search, const Model& arm,
     return finish(PlanStatus::InvalidInput, "tsef options: need jump_rad > 0 and lambda >= 0");
   if (Result<void> valid = validate(g); !valid)
     return finish(PlanStatus::InvalidInput, valid.error());
-  if (g.dof != A::kDof || g.dim() != A::kTaskDim)
+  if (g.dof != M::kDof || g.dim() != M::kTaskDim)
     return finish(PlanStatus::InvalidInput, "TSEF graph has " + std::to_string(g.dim()) +
                                                 " axes and " + std::to_string(g.dof) +
-                                                " joints, the arm " + std::to_string(A::kTaskDim) +
-                                                " and " + std::to_string(A::kDof));
+                                                " joints, the arm " + std::to_string(M::kTaskDim) +
+                                                " and " + std::to_string(M::kDof));
   const Joints lo = lower_limits(arm), hi = upper_limits(arm);
   if ((q0.array() < lo.array() - 1e-9).any() || (q0.array() > hi.array() + 1e-9).any())
     return finish(PlanStatus::InvalidInput, "start posture is outside the joint limits");
-  const ClosestIk<Model> ik(arm, o.swivel_samples);
-  const Task x0 = p0 + A::fk(arm, q0);
+  const ClosestIk<M> ik(arm, o.swivel_samples);
+  const Task x0 = p0 + arm.fk(q0);
   const std::size_t s = g.nearest(to_task_vector(x0));
   const std::size_t e = g.nearest(to_task_vector(target));
   if (!ik(target - p0, q0).found || !g.reachable[e])
@@ -63,8 +60,8 @@ Plan tsef(const TsefGraph& g, AstarSearch& search, const Model& arm,
   auto push = [&](const Joints& q, double fe) {
     const int k = static_cast<int>(plan.q.size());
     if (k > 0) {
-      const Joints prev = plan.q.back().template head<A::kDof>();
-      if (ClosestIk<Model>::branch_of(q) != ClosestIk<Model>::branch_of(prev) ||
+      const Joints prev = plan.q.back().template head<M::kDof>();
+      if (ClosestIk<M>::branch_of(q) != ClosestIk<M>::branch_of(prev) ||
           (q - prev).cwiseAbs().maxCoeff() > o.jump_rad)
         jumps.push_back(k);
     }
@@ -72,9 +69,9 @@ Plan tsef(const TsefGraph& g, AstarSearch& search, const Model& arm,
   };
   // The human starts where they are; the first voxel's q* may already be another branch.
   push(q0, g.value[s]);
-  for (const std::size_t v : r.path) push(g.q(v).template head<A::kDof>(), g.value[v]);
+  for (const std::size_t v : r.path) push(g.q(v).template head<M::kDof>(), g.value[v]);
   // The target itself, from the last voxel's posture.
-  const IkChoice<A::kDof> last = ik(target - p0, plan.q.back().template head<A::kDof>());
+  const IkChoice<M::kDof> last = ik(target - p0, plan.q.back().template head<M::kDof>());
   if (last.found) push(last.q, g.value[e]);
   if (!jumps.empty())
     return finish(PlanStatus::BranchJump,
@@ -84,18 +81,11 @@ Plan tsef(const TsefGraph& g, AstarSearch& search, const Model& arm,
   return finish(PlanStatus::Reached, "");
 }
 
-}  // namespace
-
-Plan plan_tsef(const TsefGraph& graph, AstarSearch& search, const fields::PlanarArm2& arm,
-               const Eigen::Vector2d& p0, const Eigen::Vector2d& q0, const Eigen::Vector2d& target,
-               const TsefPlannerOptions& options) {
-  return tsef(graph, search, arm, p0, q0, target, options);
-}
-
-Plan plan_tsef(const TsefGraph& graph, AstarSearch& search, const fields::UpperLimb4& arm,
-               const Eigen::Vector3d& p0, const Eigen::Vector4d& q0, const Eigen::Vector3d& target,
-               const TsefPlannerOptions& options) {
-  return tsef(graph, search, arm, p0, q0, target, options);
-}
+// The library's instantiations: one per registered model.
+#define CSEF_PLANNER_INSTANTIATE_TSEF(M)                                                   \
+  template Plan plan_tsef<M>(const TsefGraph&, AstarSearch&, const M&, const M::Task&,        \
+                             const M::Joints&, const M::Task&, const TsefPlannerOptions&);
+CSEF_FIELDS_REGISTERED_MODELS(CSEF_PLANNER_INSTANTIATE_TSEF)
+#undef CSEF_PLANNER_INSTANTIATE_TSEF
 
 }  // namespace csef::planner

@@ -2,12 +2,12 @@
 // model here compiles every member once, in the library (as the planner's online mode).
 #include "csef/robot/ergonomic_controller.hpp"
 
-#include "csef/fields/models/planar2/planar_arm2.hpp"
-#include "csef/fields/models/upper_limb4/upper_limb4.hpp"
+#include "csef/fields/model_registry.hpp"
 
 namespace csef::robot {
 
-template class ErgonomicController<fields::PlanarArm2>;
-template class ErgonomicController<fields::UpperLimb4>;
+#define CSEF_ROBOT_INSTANTIATE_CONTROLLER(M) template class ErgonomicController<M>;
+CSEF_FIELDS_REGISTERED_MODELS(CSEF_ROBOT_INSTANTIATE_CONTROLLER)
+#undef CSEF_ROBOT_INSTANTIATE_CONTROLLER
 
 }  // namespace csef::robot

@@ -1,58 +1,28 @@
-// Arm<Model>: what every planner needs to know about a kinematic model at compile time --
-// its joint and task dimensions, forward kinematics and Jacobian on fixed-size Eigen types,
-// and its joint limits Omega_0. Behaviour is chosen by the C++ type (one specialisation per
-// model), never by comparing model names.
+// The planners' helpers on a kinematic model M (fields::KinematicModel): its joint limits
+// Omega_0 as M's fixed-size joint vector, and the fixed-size to bounded-dynamic vector
+// conversions of the Plan's waypoints. Everything else a planner needs -- M::Joints,
+// M::Task, M::Jacobian, M::kDof, M::kTaskDim, m.fk(q), m.jacobian(q) -- is the concept's own.
 //
-//   using A = planner::Arm<fields::PlanarArm2>;
-//   A::Task p = A::fk(arm, q);          // m, shoulder frame
+//   const typename M::Joints lo = planner::lower_limits(arm);   // rad
+//   plan.q.push_back(planner::to_joint_vector(q));
 #pragma once
 
 #include <Eigen/Core>
 
 #include "csef/fields/joint_vector.hpp"
-#include "csef/fields/models/planar2/planar_arm2.hpp"
-#include "csef/fields/tsef_gradient.hpp"
-#include "csef/fields/models/upper_limb4/upper_limb4.hpp"
+#include "csef/fields/kinematic_model.hpp"
+#include "csef/fields/task_vector.hpp"
 
 namespace csef::planner {
 
-template <class Model>
-struct Arm;
-
-template <>
-struct Arm<fields::PlanarArm2> {
-  static constexpr int kDof = 2;
-  static constexpr int kTaskDim = 2;
-  using Joints = Eigen::Vector2d;    ///< rad
-  using Task = Eigen::Vector2d;      ///< m
-  using Jacobian = Eigen::Matrix2d;  ///< m/rad
-  static Task fk(const fields::PlanarArm2& m, const Joints& q) noexcept { return m.fk(q); }
-  static Jacobian jacobian(const fields::PlanarArm2& m, const Joints& q) noexcept {
-    return m.jacobian(q);
-  }
-};
-
-template <>
-struct Arm<fields::UpperLimb4> {
-  static constexpr int kDof = 4;
-  static constexpr int kTaskDim = 3;
-  using Joints = Eigen::Vector4d;                ///< rad
-  using Task = Eigen::Vector3d;                  ///< m
-  using Jacobian = Eigen::Matrix<double, 3, 4>;  ///< m/rad
-  static Task fk(const fields::UpperLimb4& m, const Joints& q) noexcept { return m.fk(q); }
-  static Jacobian jacobian(const fields::UpperLimb4& m, const Joints& q) noexcept {
-    return m.jacobian(q);
-  }
-};
-
-/// Joint limits Omega_0 (rad) of a model as fixed-size vectors.
-template <class Model>
-typename Arm<Model>::Joints lower_limits(const Model& m) noexcept {
-  return m.info().lower.template head<Arm<Model>::kDof>();
+/// Joint limits Omega_0 (rad) of a model as its fixed-size joint vector.
+template <fields::KinematicModel M>
+typename M::Joints lower_limits(const M& m) noexcept {
+  return m.info().lower.template head<M::kDof>();
 }
-template <class Model>
-typename Arm<Model>::Joints upper_limits(const Model& m) noexcept {
-  return m.info().upper.template head<Arm<Model>::kDof>();
+template <fields::KinematicModel M>
+typename M::Joints upper_limits(const M& m) noexcept {
+  return m.info().upper.template head<M::kDof>();
 }
 
 /// Fixed <-> bounded-dynamic conversions (no allocation).
@@ -68,5 +38,19 @@ fields::TaskVector to_task_vector(const Eigen::Matrix<double, N, 1>& v) noexcept
   t = v;
   return t;
 }
+
+/// Deprecated: the model's own members under the old names (Arm<M>::kDof is M::kDof,
+/// Arm<M>::fk(m, q) is m.fk(q)), kept only until the callers that still name it
+/// (apps/cli/src/plan_session.cpp) use M directly; no planner uses it.
+template <fields::KinematicModel M>
+struct Arm {
+  static constexpr int kDof = M::kDof;
+  static constexpr int kTaskDim = M::kTaskDim;
+  using Joints = typename M::Joints;      ///< rad
+  using Task = typename M::Task;          ///< m
+  using Jacobian = typename M::Jacobian;  ///< m/rad
+  static Task fk(const M& m, const Joints& q) noexcept { return m.fk(q); }
+  static Jacobian jacobian(const M& m, const Joints& q) noexcept { return m.jacobian(q); }
+};
 
 }  // namespace csef::planner

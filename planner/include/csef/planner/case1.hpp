@@ -10,9 +10,8 @@
 #pragma once
 
 #include "csef/fields/joint_vector.hpp"
-#include "csef/fields/models/planar2/planar_arm2.hpp"
+#include "csef/fields/model_registry.hpp"
 #include "csef/fields/tsef_gradient.hpp"
-#include "csef/fields/models/upper_limb4/upper_limb4.hpp"
 #include "csef/planner/plan.hpp"
 #include "csef/runtime/grid.hpp"
 
@@ -26,14 +25,13 @@ struct Case1Options {
   TimingOptions timing;         ///< time stamps of the returned path (plan.hpp)
 };
 
-/// Gradient flow from q0 (rad) on the baked CSEF `field` (axes = the model's joints, rad).
-/// p0 (m, task frame, task_dim entries or empty for zero) places the model for the hand
-/// path. Never throws; bad input -> InvalidInput with a one-line message.
-Plan plan_case1(const runtime::Grid<2>& field, const fields::PlanarArm2& arm,
-                const fields::TaskVector& p0, const fields::JointVector& q0,
-                const Case1Options& options = {});
-Plan plan_case1(const runtime::Grid<4>& field, const fields::UpperLimb4& arm,
-                const fields::TaskVector& p0, const fields::JointVector& q0,
-                const Case1Options& options = {});
+/// Gradient flow from q0 (rad) on the baked CSEF `field` (axes = the model's joints, rad) for
+/// any registered model M (deduced from `arm`). p0 (m, task frame, task_dim entries or empty
+/// for zero) places the model for the hand path. Never throws; bad input -> InvalidInput with
+/// a one-line message. Compiled into the library for every registered model
+/// (CSEF_FIELDS_REGISTERED_MODELS); another M does not link.
+template <fields::KinematicModel M>
+Plan plan_case1(const runtime::Grid<M::kDof>& field, const M& arm, const fields::TaskVector& p0,
+                const fields::JointVector& q0, const Case1Options& options = {});
 
 }  // namespace csef::planner

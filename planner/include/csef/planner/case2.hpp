@@ -15,10 +15,13 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "csef/fields/joint_vector.hpp"
+#include "csef/fields/model_registry.hpp"
 #include "csef/fields/tsef.hpp"
 #include "csef/fields/tsef_gradient.hpp"
 #include "csef/planner/plan.hpp"
@@ -64,38 +67,94 @@ struct BakedQStar {
 
 /// Builds a BakedQStar from a baked TSEF's arrays: `value` (F_e per node, weighted rad) and
 /// `q_star` (dof per node, node-major, rad) on `axes` (m). Errors name the layer at fault.
-Result<BakedQStar<2>> make_baked_q_star(const std::array<runtime::Axis, 2>& axes,
-                                        std::vector<float> value, const std::vector<float>& q_star,
-                                        int dof, double penalty = fields::kDefaultTsefPenalty);
-Result<BakedQStar<3>> make_baked_q_star(const std::array<runtime::Axis, 3>& axes,
-                                        std::vector<float> value, const std::vector<float>& q_star,
-                                        int dof, double penalty = fields::kDefaultTsefPenalty);
+/// N is a task dimension, 1..fields::kMaxTaskDim (compiled into the library for each).
+template <std::size_t N>
+Result<BakedQStar<static_cast<int>(N)>> make_baked_q_star(
+    const std::array<runtime::Axis, N>& axes, std::vector<float> value,
+    const std::vector<float>& q_star, int dof, double penalty = fields::kDefaultTsefPenalty);
+
+namespace detail {
+
+/// The planners below for the model M that ik.definition() holds (`arm`, that very model).
+/// Written once for every KinematicModel; compiled into the library for each registered
+/// model (CSEF_FIELDS_REGISTERED_MODELS). The entries below reach them through one
+/// fields::with_model on the solver's model.
+template <fields::KinematicModel M>
+Result<fields::JointVector> target_posture_for(const M& arm, const fields::TsefSolver& ik,
+                                               const fields::TaskVector& p,
+                                               const BakedQStar<M::kTaskDim>* baked);
+template <fields::KinematicModel M>
+Plan plan_case2_for(const M& arm, const runtime::Grid<M::kDof>& field,
+                    const fields::TsefSolver& ik, const fields::JointVector& q0,
+                    const fields::TaskVector& p, const Case2Options& options,
+                    const BakedQStar<M::kTaskDim>* baked);
+
+/// "the TSEF solver's model (upper_limb4) has 4 joints, the planner expects 2": the one-line
+/// error of a field with `field_dof` axes (or, field_dof = 0, a bake with `bake_dim` axes)
+/// that does not fit the solver's model.
+std::string model_mismatch(const fields::TsefSolver& ik, int field_dof, int bake_dim);
+/// The InvalidInput plan (planner csef_case2, no waypoints) carrying model_mismatch.
+Plan case2_mismatch(const fields::TsefSolver& ik, int field_dof, int bake_dim);
+
+}  // namespace detail
 
 /// q_d for target p (m, task frame). With `baked`: the nearest node's q* (its IK branch),
 /// then a local solve on FK^-1(p) from it (closed form per branch for the planar arm,
-/// NLopt SLSQP for the upper limb); without (or null): ik.solve(p). InvalidInput / Unreachable on
-/// failure. The model type must be the one in ik.definition().
+/// NLopt SLSQP otherwise); without (or null): ik.solve(p). InvalidInput / Unreachable on
+/// failure, and an error when the bake's T task axes are not those of ik's model.
 Result<fields::JointVector> target_posture(const fields::TsefSolver& ik,
                                            const fields::TaskVector& p);
+template <int T>
 Result<fields::JointVector> target_posture(const fields::TsefSolver& ik,
-                                           const fields::TaskVector& p, const BakedQStar<2>* baked);
-Result<fields::JointVector> target_posture(const fields::TsefSolver& ik,
-                                           const fields::TaskVector& p, const BakedQStar<3>* baked);
+                                           const fields::TaskVector& p, const BakedQStar<T>* baked) {
+  return fields::with_model(ik.definition().model,
+                            [&]<class M>([[maybe_unused]] const M& arm) -> Result<fields::JointVector> {
+                              if constexpr (M::kTaskDim == T) {
+                                return detail::target_posture_for(arm, ik, p, baked);
+                              } else {
+                                return make_error(detail::model_mismatch(ik, 0, T));
+                              }
+                            });
+}
 
-/// Case 2 from q0 (rad) to target p (m, task frame) on the baked CSEF `field` (axes = the
-/// model's joints, rad). The model, p0 and Omega_0 come from ik.definition(). Never throws.
-Plan plan_case2(const runtime::Grid<2>& field, const fields::TsefSolver& ik,
+/// Case 2 from q0 (rad) to target p (m, task frame) on the baked CSEF `field` (D axes = the
+/// model's joints, rad), for any registered model: the model, p0 and Omega_0 come from
+/// ik.definition(); a field (or bake) whose dimension is not the model's gives an
+/// InvalidInput plan. Never throws.
+template <int D>
+Plan plan_case2(const runtime::Grid<D>& field, const fields::TsefSolver& ik,
                 const fields::JointVector& q0, const fields::TaskVector& p,
-                const Case2Options& options = {}, const BakedQStar<2>* baked = nullptr);
-Plan plan_case2(const runtime::Grid<4>& field, const fields::TsefSolver& ik,
+                const Case2Options& options = {}) {
+  return fields::with_model(ik.definition().model, [&]<class M>([[maybe_unused]] const M& arm) -> Plan {
+    if constexpr (M::kDof == D) {
+      return detail::plan_case2_for(arm, field, ik, q0, p, options,
+                                    static_cast<const BakedQStar<M::kTaskDim>*>(nullptr));
+    } else {
+      return detail::case2_mismatch(ik, D, 0);
+    }
+  });
+}
+/// As above, with a baked TSEF's q* (T task axes) to seed the target posture (null: none).
+template <int D, int T>
+Plan plan_case2(const runtime::Grid<D>& field, const fields::TsefSolver& ik,
                 const fields::JointVector& q0, const fields::TaskVector& p,
-                const Case2Options& options = {}, const BakedQStar<3>* baked = nullptr);
+                const Case2Options& options, const BakedQStar<T>* baked) {
+  return fields::with_model(ik.definition().model, [&]<class M>([[maybe_unused]] const M& arm) -> Plan {
+    if constexpr (M::kDof != D) {
+      return detail::case2_mismatch(ik, D, 0);
+    } else if constexpr (M::kTaskDim != T) {
+      return detail::case2_mismatch(ik, 0, T);
+    } else {
+      return detail::plan_case2_for(arm, field, ik, q0, p, options, baked);
+    }
+  });
+}
 
-/// The potential-field walk from q0 to a known q_d (rad) alone (Case 2 without the IK).
-Plan plan_to_posture(const runtime::Grid<2>& field, const fields::PlanarArm2& arm,
-                     const fields::TaskVector& p0, const fields::JointVector& q0,
-                     const fields::JointVector& q_d, const Case2Options& options = {});
-Plan plan_to_posture(const runtime::Grid<4>& field, const fields::UpperLimb4& arm,
+/// The potential-field walk from q0 to a known q_d (rad) alone (Case 2 without the IK), for
+/// any registered model M (deduced from `arm`; compiled into the library for each).
+/// p0 (m, task frame): task_dim entries or empty for zero. Never throws.
+template <fields::KinematicModel M>
+Plan plan_to_posture(const runtime::Grid<M::kDof>& field, const M& arm,
                      const fields::TaskVector& p0, const fields::JointVector& q0,
                      const fields::JointVector& q_d, const Case2Options& options = {});
 

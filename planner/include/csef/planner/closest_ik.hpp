@@ -37,14 +37,18 @@ IkChoice<4> closest_ik(const fields::UpperLimb4& arm, const fields::SwivelSweep&
 
 namespace csef::planner {
 
-/// The follower's IK as one object per model, chosen by type: ClosestIk<Model>{arm}(t, q)
-/// is closest_ik above, branch_of(q) the branch id of a posture in the same convention.
+/// The follower's IK as one object per model, chosen by type: ClosestIk<Model>{arm,
+/// swivel_samples}(t, q) is closest_ik above, branch_of(q) the branch id of a posture in the
+/// same convention, kSwivelSampled whether the IK samples a swivel (and so whether a
+/// planner's swivel_samples option means anything for the model). Every registered model
+/// has one (docs/extending.md): the PTP and TSEF planners are generic over it.
 template <class Model>
 class ClosestIk;
 
 template <>
 class ClosestIk<fields::PlanarArm2> {
  public:
+  static constexpr bool kSwivelSampled = false;
   explicit ClosestIk(const fields::PlanarArm2& arm, int /*swivel_samples*/ = 0) : arm_(arm) {}
   IkChoice<2> operator()(const Eigen::Vector2d& t, const Eigen::Vector2d& q) const noexcept {
     return closest_ik(arm_, t, q);
@@ -59,6 +63,7 @@ class ClosestIk<fields::PlanarArm2> {
 template <>
 class ClosestIk<fields::UpperLimb4> {
  public:
+  static constexpr bool kSwivelSampled = true;
   /// swivel_samples: density of the IK's swivel sweep (clamped to 16..1024).
   explicit ClosestIk(const fields::UpperLimb4& arm, int swivel_samples = 128)
       : arm_(arm), sweep_(swivel_samples) {}

@@ -13,8 +13,7 @@
 #include <vector>
 
 #include "csef/fields/csef.hpp"
-#include "csef/fields/models/planar2/planar_arm2.hpp"
-#include "csef/fields/models/upper_limb4/upper_limb4.hpp"
+#include "csef/fields/model_registry.hpp"
 #include "csef/planner/plan.hpp"
 
 namespace csef::planner {
@@ -43,12 +42,15 @@ struct PathMetrics {
 
 /// Metrics of `plan` against the analytic field and `model` placed at p0 (m, task frame).
 /// `target` (m, task frame) may be empty (size 0) for a plan with no target point (Case 1).
-/// An empty or NaN-containing plan gives all-zero metrics with success = false.
+/// An empty or NaN-containing plan gives all-zero metrics with success = false. For any
+/// registered model M (deduced from `model`; compiled into the library for each).
+template <fields::KinematicModel M>
 PathMetrics evaluate_path(const Plan& plan, const fields::CsefDefinition& analytic,
-                          const fields::PlanarArm2& model, const fields::TaskVector& p0,
+                          const M& model, const fields::TaskVector& p0,
                           const fields::TaskVector& target, const MetricTolerances& tol = {});
+/// As above for the model an ArmModel holds (one dispatch).
 PathMetrics evaluate_path(const Plan& plan, const fields::CsefDefinition& analytic,
-                          const fields::UpperLimb4& model, const fields::TaskVector& p0,
+                          const fields::ArmModel& model, const fields::TaskVector& p0,
                           const fields::TaskVector& target, const MetricTolerances& tol = {});
 
 /// Median wall time (s) of `repeats` (>= 1) calls of f(), timed one by one with

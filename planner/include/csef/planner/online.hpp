@@ -47,12 +47,11 @@ struct OnlineOptions {
   double case1_tolerance = 1e-3;  ///< Case 1 goal f_e (weighted rad)
 };
 
-template <class Model>
+template <fields::KinematicModel Model>
 class OnlinePlanner {
  public:
-  using A = Arm<Model>;
-  static constexpr int D = A::kDof;
-  using Joints = typename A::Joints;
+  static constexpr int D = Model::kDof;
+  using Joints = typename Model::Joints;
 
   struct Step {
     Joints q_ref = Joints::Zero();  ///< next reference posture (rad), always finite

@@ -9,8 +9,7 @@
 
 #include <Eigen/Core>
 
-#include "csef/fields/models/planar2/planar_arm2.hpp"
-#include "csef/fields/models/upper_limb4/upper_limb4.hpp"
+#include "csef/fields/model_registry.hpp"
 #include "csef/planner/plan.hpp"
 #include "csef/runtime/grid.hpp"
 
@@ -33,11 +32,13 @@ struct PtpOptions {
 ///   Unreachable   the target or a point of the line is outside the reach within Omega_0
 ///                 (the plan holds the waypoints up to there);
 ///   InvalidInput  NaN/inf input, q0 outside Omega_0, bad options or an empty field.
-Plan plan_ptp(const runtime::Grid<2>& field, const fields::PlanarArm2& arm,
-              const Eigen::Vector2d& p0, const Eigen::Vector2d& q0, const Eigen::Vector2d& target,
-              const PtpOptions& options = {});
-Plan plan_ptp(const runtime::Grid<4>& field, const fields::UpperLimb4& arm,
-              const Eigen::Vector3d& p0, const Eigen::Vector4d& q0, const Eigen::Vector3d& target,
+///
+/// For any registered model M (deduced from `arm`; compiled into the library for each, as
+/// CSEF_FIELDS_REGISTERED_MODELS lists them), with M's follower IK (ClosestIk<M>,
+/// closest_ik.hpp); swivel_samples is checked only for a model whose IK samples a swivel.
+template <fields::KinematicModel M>
+Plan plan_ptp(const runtime::Grid<M::kDof>& field, const M& arm, const typename M::Task& p0,
+              const typename M::Joints& q0, const typename M::Task& target,
               const PtpOptions& options = {});
 
 }  // namespace csef::planner

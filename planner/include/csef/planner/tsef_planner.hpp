@@ -13,8 +13,7 @@
 
 #include <Eigen/Core>
 
-#include "csef/fields/models/planar2/planar_arm2.hpp"
-#include "csef/fields/models/upper_limb4/upper_limb4.hpp"
+#include "csef/fields/model_registry.hpp"
 #include "csef/planner/grid_astar.hpp"
 #include "csef/planner/plan.hpp"
 #include "csef/planner/tsef_graph.hpp"
@@ -33,11 +32,12 @@ struct TsefPlannerOptions {
 /// voxel or the target itself is out of reach), InvalidInput (NaN, q0 outside Omega_0, bad
 /// options, an invalid or mismatched graph). plan.iterations = A* expansions. `search` is
 /// reused between calls (one per thread).
-Plan plan_tsef(const TsefGraph& graph, AstarSearch& search, const fields::PlanarArm2& arm,
-               const Eigen::Vector2d& p0, const Eigen::Vector2d& q0, const Eigen::Vector2d& target,
-               const TsefPlannerOptions& options = {});
-Plan plan_tsef(const TsefGraph& graph, AstarSearch& search, const fields::UpperLimb4& arm,
-               const Eigen::Vector3d& p0, const Eigen::Vector4d& q0, const Eigen::Vector3d& target,
-               const TsefPlannerOptions& options = {});
+/// For any registered model M (deduced from `arm`; compiled into the library for each, as
+/// CSEF_FIELDS_REGISTERED_MODELS lists them), with M's follower IK (ClosestIk<M>) for the
+/// last waypoint and M's branch ids for the jumps.
+template <fields::KinematicModel M>
+Plan plan_tsef(const TsefGraph& graph, AstarSearch& search, const M& arm,
+               const typename M::Task& p0, const typename M::Joints& q0,
+               const typename M::Task& target, const TsefPlannerOptions& options = {});
 
 }  // namespace csef::planner

@@ -6,8 +6,8 @@
 //   2. maps q_ref through the human model's forward kinematics to the hand reference p_H^d;
 //   3. maps p_H^d through HandToRobot to the end-effector reference (eq. before (12));
 //   4. runs the Cartesian impedance law toward it.
-// All four are noexcept and allocation-free. Templated on the human model (PlanarArm2,
-// UpperLimb4) like the planner.
+// All four are noexcept and allocation-free. Templated on the human model (any
+// fields::KinematicModel; the library compiles it for every registered one) like the planner.
 //
 //   auto c = robot::ErgonomicController<fields::UpperLimb4>::create(grid, arm, options);
 //   c->start(panda_state, q_human);     // calibrates the contact (grasp as it is now)
@@ -54,13 +54,12 @@ struct ErgonomicOptions {
   }
 };
 
-template <class Model>
+template <fields::KinematicModel Model>
 class ErgonomicController {
  public:
-  using A = planner::Arm<Model>;
-  static constexpr int D = A::kDof;
-  using Joints = typename A::Joints;
-  using Task = typename A::Task;
+  static constexpr int D = Model::kDof;
+  using Joints = typename Model::Joints;
+  using Task = typename Model::Task;
   using Planner = planner::OnlinePlanner<Model>;
 
   struct Output {
@@ -95,13 +94,13 @@ class ErgonomicController {
     if (options_.calibrate_contact_at_start && q_human.allFinite() &&
         state.O_T_EE.matrix().allFinite()) {
       mapping_ = HandToRobot::calibrate(mapping_.base_T_shoulder(),
-                                        hand_point(A::fk(arm_, q_human)), state.O_T_EE);
+                                        hand_point(arm_.fk(q_human)), state.O_T_EE);
     }
     ticks_ = 0;
     has_last_q_ref_ = false;
     last_ = Output{};
     last_.robot_reference = impedance_.commanded_target();
-    if (q_human.allFinite()) last_.hand_reference = A::fk(arm_, q_human);
+    if (q_human.allFinite()) last_.hand_reference = arm_.fk(q_human);
   }
 
   /// Case 2: the target posture q_d (rad, clamped to the limits); false when not finite.
@@ -120,7 +119,7 @@ class ErgonomicController {
       // A non-finite human posture keeps the last end-effector reference (the current pose
       // right after start()), not the planner's fallback posture.
       if (out.step.status != planner::OnlineStatus::InvalidInput) {
-        out.hand_reference = A::fk(arm_, out.step.q_ref);
+        out.hand_reference = arm_.fk(out.step.q_ref);
         out.robot_reference = mapping_.reference(out.hand_reference);
         impedance_.set_target(out.robot_reference);
         last_q_ref_ = out.step.q_ref;
