@@ -35,9 +35,6 @@ py::dict score(const py::handle& q, const std::optional<std::string>& subject,
   fields::RulaOptions options;
   if (subject) {
     job = take(config::load_bake_config(*subject));
-    if (job.model != fields::UpperLimb4::kName)
-      throw LibraryError(job.path + ": field.model is " + job.model + ", not " +
-                         std::string(fields::UpperLimb4::kName));
     if (job.assessor) options = job.assessor->rula;
   }
   fields::Side side = job.arms.front();
@@ -47,7 +44,12 @@ py::dict score(const py::handle& q, const std::optional<std::string>& subject,
     side = *arm == "right" ? fields::Side::Right : fields::Side::Left;
   }
   const fields::ArmModel built = take(baker::arm_model(job, side));
-  const auto& model = std::get<fields::UpperLimb4>(built);
+  // RULA scores the upper limb only.
+  const fields::UpperLimb4* limb = fields::model_as<fields::UpperLimb4>(built);
+  if (!limb)
+    throw LibraryError(job.path + ": field.model is " + job.model + ", not " +
+                       std::string(fields::UpperLimb4::kName));
+  const fields::UpperLimb4& model = *limb;
   const fields::UpperLimb4::Joints qj(joints.data());
   const fields::RulaScore s = take(fields::rula_score(model, qj, options));
   const fields::RulaSurrogate g = take(fields::rula_surrogate(model, qj, options));

@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <variant>
 
 #include "csef/fields/rula_score.hpp"
 #include "csef/fields/rula_surrogate.hpp"
@@ -17,8 +16,9 @@
 namespace csef::sim {
 namespace {
 
+// Co-carrying is defined for the 4-DoF upper limb only (check_solvers says so otherwise).
 const fields::UpperLimb4* upper_limb(const fields::TsefSolver& ik) {
-  return std::get_if<fields::UpperLimb4>(&ik.definition().model);
+  return fields::model_as<fields::UpperLimb4>(ik.definition().model);
 }
 
 Eigen::Vector3d shoulder_of(const fields::TsefSolver& ik) {

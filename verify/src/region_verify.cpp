@@ -25,7 +25,7 @@ constexpr double kRounding = 6e-8;
 Result<fields::UpperLimb4> upper_limb_from_file(const formats::FieldFile& f) {
   Result<fields::ArmModel> arm = metadata::arm_from_file(f);
   if (!arm) return make_error(arm.error());
-  const auto* ul4 = std::get_if<fields::UpperLimb4>(&arm.value());
+  const auto* ul4 = fields::model_as<fields::UpperLimb4>(arm.value());
   if (!ul4) return make_error("the file is not a 4-DoF upper-limb field");
   return *ul4;
 }

@@ -69,6 +69,24 @@ struct Kinematics {
   }
 };
 
+// Every posture of the joint grid from the lower limits in steps of `step` (rad) up to the
+// upper limits, the last joint fastest, each built by the same repeated additions as nested
+// loops would: the generic seed search, for a model of any dof.
+template <class Visit>
+void for_each_grid_posture(const fields::ModelInfo& m, double step, Visit&& visit) {
+  Dyn q = m.lower.head(m.dof);
+  for (;;) {
+    visit(q);
+    int j = m.dof - 1;
+    for (; j >= 0; --j) {
+      q[j] += step;
+      if (q[j] <= m.upper[j]) break;
+      q[j] = m.lower[j];
+    }
+    if (j < 0) return;
+  }
+}
+
 }  // namespace
 
 double brute_force_tsef(const fields::TsefDefinition& def, const fields::TaskVector& p,
@@ -83,7 +101,9 @@ double brute_force_tsef(const fields::TsefDefinition& def, const fields::TaskVec
   };
   std::vector<Seed> kept;
   const double near = o.near_m;
-  if (const auto* arm = std::get_if<fields::UpperLimb4>(&def.model)) {
+  // The upper limb's seeds: its elbow angle is fixed by |t| (law of cosines), so only the
+  // three shoulder joints are sampled. Every other model samples its whole joint grid.
+  if (const auto* arm = fields::model_as<fields::UpperLimb4>(def.model)) {
     const fields::ArmSegments s = arm->segments();
     const double c = (t.squaredNorm() - s.upper_arm * s.upper_arm - s.forearm * s.forearm) /
                      (2 * s.upper_arm * s.forearm);
@@ -96,12 +116,9 @@ double brute_force_tsef(const fields::TsefDefinition& def, const fields::TaskVec
           if ((k.fk(q) - t).norm() < near) kept.push_back({k.fe(q), q});
         }
   } else {
-    for (double q1 = m.lower[0]; q1 <= m.upper[0]; q1 += step)
-      for (double q2 = m.lower[1]; q2 <= m.upper[1]; q2 += step) {
-        Dyn q(2);
-        q << q1, q2;
-        if ((k.fk(q) - t).norm() < o.planar_near_factor * near) kept.push_back({k.fe(q), q});
-      }
+    for_each_grid_posture(m, step, [&](const Dyn& q) {
+      if ((k.fk(q) - t).norm() < o.planar_near_factor * near) kept.push_back({k.fe(q), q});
+    });
   }
   std::sort(kept.begin(), kept.end(), [](const Seed& a, const Seed& b) { return a.f < b.f; });
   // The best seeds by f_e, plus an even spread of the rest (other branches and arcs).
