@@ -2,6 +2,7 @@
 
 #include <ctime>
 
+#include "csef/fields/subject.hpp"
 #include "csef/metadata/attribute_names.hpp"
 
 namespace csef::metadata {
@@ -81,6 +82,15 @@ Result<fields::ArmModel> arm_from_file(const formats::FieldFile& file) {
     if (!e->empty()) return make_error(*e);
   if (lo->size() > static_cast<std::size_t>(fields::kMaxDof) || lo->size() != hi->size())
     return make_error("joint limits need " + std::to_string(entry->dof) + " entries");
+  // A joint-space file records a model's kinematics only when the subject sizes them
+  // (csef_file.cpp); a model with fixed kinematics is then the registry's own, built from a
+  // subject carrying the file's joint limits. Every other file records the parameters.
+  if (file.kind == "csef" && !entry->sized_by_subject) {
+    fields::Subject subject;
+    subject.lower = fields::to_joint_vector(*lo);
+    subject.upper = fields::to_joint_vector(*hi);
+    return entry->from_subject(subject);
+  }
   return entry->from_parameters(model_parameters_from_file(file), fields::to_joint_vector(*lo),
                                 fields::to_joint_vector(*hi));
 }

@@ -1,7 +1,8 @@
 // csef.planner: the CSEF planners (Case 1, Case 2, bimanual), the TSEF A* and PTP baselines on
 // loaded fields, returning NumPy paths and the Table I metrics (planner/metrics.hpp) against the
 // analytic CSEF rebuilt from the field's own metadata. The model is the one the file
-// records (metadata::arm_from_file), chosen by its C++ type.
+// records (metadata::arm_from_file); each planner is called once, through fields::with_model,
+// for the model's own C++ type.
 #include <pybind11/stl.h>
 
 #include <array>
@@ -11,8 +12,6 @@
 
 #include "bindings.hpp"
 #include "convert.hpp"
-#include "csef/fields/subject.hpp"
-#include "csef/metadata/attribute_names.hpp"
 #include "csef/metadata/attributes.hpp"
 #include "csef/metadata/csef_file.hpp"
 #include "csef/metadata/tsef_file.hpp"
@@ -38,30 +37,12 @@ struct CsefInputs {
   fields::CsefDefinition analytic;
 };
 
-// The file's model. A joint-space file records a model's parameters only when the subject
-// sizes it (upper_limb4); a model with fixed kinematics (planar2) is rebuilt by the registry
-// from a subject carrying the file's joint limits.
-fields::ArmModel arm_of(const formats::FieldFile& file) {
-  Result<fields::ArmModel> recorded = metadata::arm_from_file(file);
-  if (recorded) return std::move(recorded).value();
-  const formats::Attribute* name = file.find_attribute(metadata::kModel);
-  const auto* model = name ? std::get_if<std::string>(&name->value) : nullptr;
-  const fields::ModelEntry* entry = model ? fields::find_model(*model) : nullptr;
-  if (!entry || entry->sized_by_subject) throw LibraryError(recorded.error());
-  fields::Subject subject;
-  subject.lower =
-      fields::to_joint_vector(take(metadata::numbers_attribute(file, metadata::kJointLower)));
-  subject.upper =
-      fields::to_joint_vector(take(metadata::numbers_attribute(file, metadata::kJointUpper)));
-  return take(entry->from_subject(subject));
-}
-
 CsefInputs csef_inputs(const Field& field, const char* what) {
   const FieldData& d = field.open();
   if (d.file.kind != "csef")
     throw py::value_error(std::string(what) + ": " + field.path + " is a " + d.file.kind +
                           " field, expected a csef (joint-space) field");
-  return {d.grid, arm_of(d.file), take(metadata::csef_from_file(d.file))};
+  return {d.grid, take(metadata::arm_from_file(d.file)), take(metadata::csef_from_file(d.file))};
 }
 
 template <int D>
@@ -124,10 +105,7 @@ py::dict plan_dict(const planner::Plan& plan, const fields::ArmModel& model,
           : py::object(py::none());
   d["iterations"] = plan.iterations;
   d["wall_time_s"] = plan.wall_time_s;
-  const planner::PathMetrics m = std::visit(
-      [&](const auto& arm) { return planner::evaluate_path(plan, analytic, arm, p0, target); },
-      model);
-  d["metrics"] = metrics_dict(m);
+  d["metrics"] = metrics_dict(planner::evaluate_path(plan, analytic, model, p0, target));
   return d;
 }
 py::dict plan_dict(const planner::Plan& plan, const CsefInputs& in, const fields::TaskVector& p0,
@@ -161,11 +139,9 @@ py::dict case1(const Field& field, const py::handle& q0, const py::object& p0, d
   planner::Plan plan;
   {
     py::gil_scoped_release unlocked;
-    if (const auto* arm = std::get_if<fields::PlanarArm2>(&in.model))
-      plan = planner::plan_case1(grid_of<2>(in, "field"), *arm, p, q, o);
-    else
-      plan = planner::plan_case1(grid_of<4>(in, "field"), std::get<fields::UpperLimb4>(in.model), p,
-                                 q, o);
+    plan = fields::with_model(in.model, [&]<class M>(const M& arm) {
+      return planner::plan_case1(grid_of<M::kDof>(in, "field"), arm, p, q, o);
+    });
   }
   return plan_dict(plan, in, p, fields::TaskVector(0));
 }
@@ -216,18 +192,12 @@ py::dict case2(const Field& field, const py::handle& q0, const py::handle& targe
   o.tol_m = tol_m;
   o.max_iterations = max_iterations;
   o.timing = timing(max_joint_speed);
-  planner::Plan plan;
-  if (std::holds_alternative<fields::PlanarArm2>(in.model)) {
-    std::optional<planner::BakedQStar<2>> b;
-    if (tsef) b = baked_q_star<2>(*tsef, def);
+  const planner::Plan plan = fields::with_model(in.model, [&]<class M>(const M&) {
+    std::optional<planner::BakedQStar<M::kTaskDim>> b;
+    if (tsef) b = baked_q_star<M::kTaskDim>(*tsef, def);
     py::gil_scoped_release unlocked;
-    plan = planner::plan_case2(grid_of<2>(in, "field"), ik, q, p, o, b ? &*b : nullptr);
-  } else {
-    std::optional<planner::BakedQStar<3>> b;
-    if (tsef) b = baked_q_star<3>(*tsef, def);
-    py::gil_scoped_release unlocked;
-    plan = planner::plan_case2(grid_of<4>(in, "field"), ik, q, p, o, b ? &*b : nullptr);
-  }
+    return planner::plan_case2(grid_of<M::kDof>(in, "field"), ik, q, p, o, b ? &*b : nullptr);
+  });
   return plan_dict(plan, in, def.p0, p);
 }
 
@@ -245,12 +215,10 @@ py::dict ptp(const Field& field, const py::handle& q0, const py::handle& target,
   planner::Plan plan;
   {
     py::gil_scoped_release unlocked;
-    if (const auto* arm = std::get_if<fields::PlanarArm2>(&in.model))
-      plan = planner::plan_ptp(grid_of<2>(in, "field"), *arm, Eigen::Vector2d(origin),
-                               Eigen::Vector2d(q), Eigen::Vector2d(p), o);
-    else
-      plan = planner::plan_ptp(grid_of<4>(in, "field"), std::get<fields::UpperLimb4>(in.model),
-                               Eigen::Vector3d(origin), Eigen::Vector4d(q), Eigen::Vector3d(p), o);
+    plan = fields::with_model(in.model, [&]<class M>(const M& arm) {
+      return planner::plan_ptp(grid_of<M::kDof>(in, "field"), arm, typename M::Task(origin),
+                               typename M::Joints(q), typename M::Task(p), o);
+    });
   }
   return plan_dict(plan, in, origin, p);
 }
@@ -282,13 +250,10 @@ py::dict tsef_astar(const Field& tsef, const py::handle& q0, const py::handle& t
   planner::Plan plan;
   {
     py::gil_scoped_release unlocked;
-    if (const auto* arm = std::get_if<fields::PlanarArm2>(&def.model))
-      plan = planner::plan_tsef(graph, search, *arm, Eigen::Vector2d(def.p0),
-                                Eigen::Vector2d(q.data()), Eigen::Vector2d(p.data()), o);
-    else
-      plan = planner::plan_tsef(graph, search, std::get<fields::UpperLimb4>(def.model),
-                                Eigen::Vector3d(def.p0), Eigen::Vector4d(q.data()),
-                                Eigen::Vector3d(p.data()), o);
+    plan = fields::with_model(def.model, [&]<class M>(const M& arm) {
+      return planner::plan_tsef(graph, search, arm, typename M::Task(def.p0),
+                                typename M::Joints(q.data()), typename M::Task(p.data()), o);
+    });
   }
   fields::TaskVector t(info.task_dim);
   for (int i = 0; i < info.task_dim; ++i) t[i] = p[static_cast<std::size_t>(i)];
@@ -300,8 +265,8 @@ py::dict bimanual(const Field& left, const Field& right, const py::handle& q0_le
                   const py::handle& target_right, const py::object& p0_left,
                   const py::object& p0_right, double d_task, double eps, int max_iterations) {
   const CsefInputs l = csef_inputs(left, "left"), r = csef_inputs(right, "right");
-  if (!std::holds_alternative<fields::UpperLimb4>(l.model) ||
-      !std::holds_alternative<fields::UpperLimb4>(r.model))
+  if (!fields::model_as<fields::UpperLimb4>(l.model) ||
+      !fields::model_as<fields::UpperLimb4>(r.model))
     throw py::value_error("bimanual planning needs two upper_limb4 fields (left and right arm)");
   const fields::JointVector ql = to_joint_vector(q0_left, 4, "q0_left");
   const fields::JointVector qr = to_joint_vector(q0_right, 4, "q0_right");

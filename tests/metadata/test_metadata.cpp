@@ -75,8 +75,17 @@ TEST_CASE("metadata: a csef job baked in code records what rebuilds its field an
   REQUIRE(pp.ok());
   CHECK(pp->front().file.find_attribute(metadata::kSubjectHeight) == nullptr);
   CHECK(pp->front().file.find_attribute("link_lengths_m") == nullptr);
-  CHECK(metadata::arm_from_file(pp->front().file).error() ==
-        "attribute 'link_lengths_m' is missing");
+  // ... and arm_from_file rebuilds it all the same: the registry's fixed model with the
+  // file's joint limits.
+  auto planar_arm = metadata::arm_from_file(pp->front().file);
+  REQUIRE(planar_arm.ok());
+  const auto* got = fields::model_as<fields::PlanarArm2>(planar_arm.value());
+  REQUIRE(got);
+  const fields::PlanarArm2 expected = fields::PlanarArm2::from_subject(planar.subject).value();
+  const fields::PlanarArm2::Joints q(0.3, -0.7);
+  CHECK(got->fk(q) == expected.fk(q));
+  CHECK(got->info().lower == expected.info().lower);
+  CHECK(got->info().upper == expected.info().upper);
 }
 
 TEST_CASE("metadata: a tsef job baked in code rebuilds its definition, brute force agrees") {

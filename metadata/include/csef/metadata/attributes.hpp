@@ -27,8 +27,10 @@ Result<std::string> string_attribute(const formats::FieldFile& file, const std::
 /// fields::ModelEntry::from_parameters.
 fields::ModelParameters model_parameters_from_file(const formats::FieldFile& file);
 
-/// The model recorded in a file: attribute 'model' names it (the registry), 'joint_lower'
-/// and 'joint_upper' (rad) and its parameters rebuild it. Errors name the attribute.
+/// The model recorded in a file, for every registered model: attribute 'model' names it (the
+/// registry), 'joint_lower' and 'joint_upper' (rad) and its parameters rebuild it; a csef
+/// file of a model not sized by the subject records no parameters, and the model is the
+/// registry's fixed one with the file's limits. Errors (one line) name the attribute.
 Result<fields::ArmModel> arm_from_file(const formats::FieldFile& file);
 
 /// Appends the model's parameters as attributes of the same names, after the subject's
