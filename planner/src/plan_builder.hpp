@@ -101,9 +101,9 @@ Result<void> check_field(const runtime::Grid<D>& field) {
 std::string format_vector(const fields::JointVector& v);
 
 /// Succeeds when lo <= q <= hi (Omega_0, rad); else fails with one line naming the first
-/// joint outside its limits, e.g. "start posture q0: joint 2 (q2) = 3.5 rad is outside its limits [-3.1, 3.1]
-/// rad". The offline planners reject such a start rather than clamp it: a plan that silently
-/// started elsewhere would not begin where the human is.
+/// joint outside its limits, e.g. "start posture q0: joint 2 (q2) = 3.5 rad is outside its
+/// limits [-3.1, 3.1] rad". The offline planners reject such a start rather than clamp it: a
+/// plan that silently started elsewhere would not begin where the human is.
 template <fields::KinematicModel M>
 Result<void> check_limits(const M& arm, const typename M::Joints& q, const char* what) {
   const fields::ModelInfo& info = arm.info();

@@ -106,15 +106,16 @@ Result<fields::JointVector> target_posture(const fields::TsefSolver& ik,
                                            const fields::TaskVector& p);
 template <int T>
 Result<fields::JointVector> target_posture(const fields::TsefSolver& ik,
-                                           const fields::TaskVector& p, const BakedQStar<T>* baked) {
-  return fields::with_model(ik.definition().model,
-                            [&]<class M>([[maybe_unused]] const M& arm) -> Result<fields::JointVector> {
-                              if constexpr (M::kTaskDim == T) {
-                                return detail::target_posture_for(arm, ik, p, baked);
-                              } else {
-                                return make_error(detail::model_mismatch(ik, 0, T));
-                              }
-                            });
+                                           const fields::TaskVector& p,
+                                           const BakedQStar<T>* baked) {
+  using Out = Result<fields::JointVector>;
+  return fields::with_model(ik.definition().model, [&]<class M>([[maybe_unused]] const M& arm) {
+    if constexpr (M::kTaskDim == T) {
+      return Out(detail::target_posture_for(arm, ik, p, baked));
+    } else {
+      return Out(make_error(detail::model_mismatch(ik, 0, T)));
+    }
+  });
 }
 
 /// Case 2 from q0 (rad) to target p (m, task frame) on the baked CSEF `field` (D axes = the
@@ -125,7 +126,7 @@ template <int D>
 Plan plan_case2(const runtime::Grid<D>& field, const fields::TsefSolver& ik,
                 const fields::JointVector& q0, const fields::TaskVector& p,
                 const Case2Options& options = {}) {
-  return fields::with_model(ik.definition().model, [&]<class M>([[maybe_unused]] const M& arm) -> Plan {
+  return fields::with_model(ik.definition().model, [&]<class M>([[maybe_unused]] const M& arm) {
     if constexpr (M::kDof == D) {
       return detail::plan_case2_for(arm, field, ik, q0, p, options,
                                     static_cast<const BakedQStar<M::kTaskDim>*>(nullptr));
@@ -139,7 +140,7 @@ template <int D, int T>
 Plan plan_case2(const runtime::Grid<D>& field, const fields::TsefSolver& ik,
                 const fields::JointVector& q0, const fields::TaskVector& p,
                 const Case2Options& options, const BakedQStar<T>* baked) {
-  return fields::with_model(ik.definition().model, [&]<class M>([[maybe_unused]] const M& arm) -> Plan {
+  return fields::with_model(ik.definition().model, [&]<class M>([[maybe_unused]] const M& arm) {
     if constexpr (M::kDof != D) {
       return detail::case2_mismatch(ik, D, 0);
     } else if constexpr (M::kTaskDim != T) {
