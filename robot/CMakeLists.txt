@@ -3,7 +3,7 @@
 # csef::planner only; nothing private.
 csef_add_library(robot
   SOURCES src/cartesian_impedance.cpp src/ergonomic_controller.cpp src/object_frame.cpp
-          src/panda_kinematics.cpp
+          src/panda_kinematics.cpp src/panda_inertia.cpp src/panda_friction.cpp
   PUBLIC csef::planner csef::fields csef::runtime)
 
 # The libfranka adapter: built only where libfranka is installed (it is not a Debian

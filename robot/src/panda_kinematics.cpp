@@ -1,5 +1,6 @@
 // Panda forward kinematics from Franka's modified (Craig) DH table (docs/robot.md, "Panda
-// kinematics"): frame_i = frame_{i-1} RotX(alpha_i) TransX(a_i) RotZ(q_i) TransZ(d_i).
+// kinematics"): frame_i = frame_{i-1} RotX(alpha_i) TransX(a_i) RotZ(q_i) TransZ(d_i), the
+// table in panda_dh.hpp.
 #include "csef/robot/panda_kinematics.hpp"
 
 #include <array>
@@ -8,19 +9,7 @@
 namespace csef::robot {
 namespace {
 
-struct DhRow {
-  double a, d, alpha;  // m, m, rad
-};
-constexpr double kHalfPi = 1.57079632679489661923;
-constexpr std::array<DhRow, 7> kDh = {{{0.0, 0.333, 0.0},
-                                       {0.0, 0.0, -kHalfPi},
-                                       {0.0, 0.316, kHalfPi},
-                                       {0.0825, 0.0, kHalfPi},
-                                       {-0.0825, 0.384, -kHalfPi},
-                                       {0.0, 0.0, kHalfPi},
-                                       {0.088, 0.0, kHalfPi}}};
-
-Eigen::Isometry3d craig(const DhRow& r, double theta) noexcept {
+Eigen::Isometry3d craig(const PandaDhRow& r, double theta) noexcept {
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
   T.rotate(Eigen::AngleAxisd(r.alpha, Eigen::Vector3d::UnitX()));
   T.translate(Eigen::Vector3d(r.a, 0.0, 0.0));
@@ -34,7 +23,7 @@ std::array<Eigen::Isometry3d, 8> frames(const Vector7d& q) noexcept {
   std::array<Eigen::Isometry3d, 8> f;
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
   for (int i = 0; i < 7; ++i) {
-    T = T * craig(kDh[static_cast<std::size_t>(i)], q[i]);
+    T = T * craig(kPandaDh[static_cast<std::size_t>(i)], q[i]);
     f[static_cast<std::size_t>(i)] = T;
   }
   f[7] = T * Eigen::Translation3d(0.0, 0.0, kPandaFlangeOffset);
@@ -52,7 +41,7 @@ Eigen::Isometry3d panda_forward(const Vector7d& q, const Eigen::Isometry3d& F_T_
 Eigen::Isometry3d panda_hand_transform() noexcept {
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
   T.translate(Eigen::Vector3d(0.0, 0.0, kPandaHandTcpOffset));
-  T.rotate(Eigen::AngleAxisd(-kHalfPi / 2.0, Eigen::Vector3d::UnitZ()));
+  T.rotate(Eigen::AngleAxisd(kPandaHandTcpYaw, Eigen::Vector3d::UnitZ()));
   return T;
 }
 

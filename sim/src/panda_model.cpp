@@ -3,7 +3,6 @@
 
 #include <array>
 #include <cmath>
-#include <numbers>
 #include <vector>
 
 #include <Eigen/Cholesky>
@@ -19,6 +18,7 @@
 #include <kdl/rotationalinertia.hpp>
 #include <kdl/segment.hpp>
 
+#include "csef/robot/panda_dh.hpp"
 #include "kdl_convert.hpp"
 
 namespace csef::sim {
@@ -27,55 +27,6 @@ using detail::to_eigen;
 using detail::to_kdl;
 
 namespace {
-
-constexpr double kPi = std::numbers::pi;
-
-// Franka's modified (Craig) DH table: a (m), d (m), alpha (rad) of joints 1..7 and the
-// flange (docs/simulation.md, section 1).
-struct Dh {
-  double a, d, alpha;
-};
-constexpr std::array<Dh, 8> kDh = {{{0.0, 0.333, 0.0},
-                                    {0.0, 0.0, -kPi / 2},
-                                    {0.0, 0.316, kPi / 2},
-                                    {0.0825, 0.0, kPi / 2},
-                                    {-0.0825, 0.384, -kPi / 2},
-                                    {0.0, 0.0, kPi / 2},
-                                    {0.088, 0.0, kPi / 2},
-                                    {0.0, 0.107, 0.0}}};
-
-// Gaz et al. 2019, identified inertial parameters: mass (kg), centre of mass in link frame
-// (m), inertia about the centre of mass (kg m^2) in their order xx, xy, xz, yy, yz, zz.
-struct GazLink {
-  double m;
-  double cx, cy, cz;
-  double xx, xy, xz, yy, yz, zz;
-};
-constexpr std::array<GazLink, 8> kGaz = {{
-    {4.970684, 0.003875, 0.002081, -0.04762, 0.70337, -0.00013900, 0.0067720, 0.70661, 0.019169,
-     0.0091170},
-    {0.646926, -0.003141, -0.02872, 0.003495, 0.0079620, -0.0039250, 0.010254, 0.028110, 0.00070400,
-     0.025995},
-    {3.228604, 0.027518, 0.039252, -0.066502, 0.037242, -0.0047610, -0.011396, 0.036155, -0.012805,
-     0.010830},
-    {3.587895, -0.05317, 0.104419, 0.027454, 0.025853, 0.0077960, -0.0013320, 0.019552, 0.0086410,
-     0.028323},
-    {1.225946, -0.011953, 0.041065, -0.038437, 0.035549, -0.0021170, -0.0040370, 0.029474,
-     0.00022900, 0.0086270},
-    {1.666555, 0.060149, -0.014117, -0.010517, 0.0019640, 0.00010900, -0.0011580, 0.0043540,
-     0.00034100, 0.0054330},
-    {0.735522, 0.010517, -0.004252, 0.061597, 0.012516, -0.00042800, -0.0011960, 0.010027,
-     -0.00074100, 0.0048150},
-    // The Franka Hand in the flange frame (Franka's documented end-effector load).
-    {0.73, -0.01, 0.0, 0.03, 0.001, 0.0, 0.0, 0.0025, 0.0, 0.0017},
-}};
-
-// Gaz et al. 2019, friction parameters per joint.
-constexpr std::array<double, 7> kPhi1 = {0.54615, 0.87224, 0.64068, 1.2794,
-                                         0.83904, 0.30301, 0.56489};
-constexpr std::array<double, 7> kPhi2 = {5.1181, 9.0657, 10.136, 5.5903, 8.3469, 17.133, 10.336};
-constexpr std::array<double, 7> kPhi3 = {0.039533, 0.025882,  -0.04607, 0.036194,
-                                         0.026226, -0.021047, 0.0035526};
 
 KDL::RigidBodyInertia kdl_inertia(const LinkInertia& l) {
   const Eigen::Matrix3d& i = l.inertia;
@@ -89,26 +40,10 @@ KDL::RigidBodyInertia kdl_inertia(const LinkInertia& l) {
 
 Eigen::Isometry3d PandaModelOptions::default_flange_to_ee() {
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-  t.linear() = Eigen::AngleAxisd(-kPi / 4, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  t.translation() = Eigen::Vector3d(0.0, 0.0, 0.1034);
+  t.linear() =
+      Eigen::AngleAxisd(robot::kPandaHandTcpYaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  t.translation() = Eigen::Vector3d(0.0, 0.0, robot::kPandaHandTcpOffset);
   return t;
-}
-
-LinkInertia panda_link_inertia(int link) {
-  const GazLink& g = kGaz.at(static_cast<std::size_t>(link - 1));
-  LinkInertia l{g.m, Eigen::Vector3d(g.cx, g.cy, g.cz), Eigen::Matrix3d::Zero()};
-  l.inertia << g.xx, g.xy, g.xz, g.xy, g.yy, g.yz, g.xz, g.yz, g.zz;
-  return l;
-}
-
-Vector7 panda_friction(const Vector7& dq) noexcept {
-  Vector7 tau;
-  for (int i = 0; i < 7; ++i) {
-    const auto k = static_cast<std::size_t>(i);
-    tau(i) = kPhi1[k] / (1.0 + std::exp(-kPhi2[k] * (dq(i) + kPhi3[k]))) -
-             kPhi1[k] / (1.0 + std::exp(-kPhi2[k] * kPhi3[k]));
-  }
-  return tau;
 }
 
 // Segment layout. KDL applies a segment's joint at the segment's root, then its tip frame;
@@ -149,8 +84,11 @@ Result<PandaModel> PandaModel::create(const PandaModelOptions& options) {
   impl->options = options;
   for (int i = 0; i < 8; ++i) impl->links[static_cast<std::size_t>(i)] = panda_link_inertia(i + 1);
 
+  // Rows 0..6 the joints' (csef::robot's table), row 7 the flange.
   auto dh = [](std::size_t i) {
-    return KDL::Frame::DH_Craig1989(kDh[i].a, kDh[i].alpha, kDh[i].d, 0.0);
+    const robot::PandaDhRow& r =
+        i < robot::kPandaDh.size() ? robot::kPandaDh[i] : robot::kPandaFlangeDh;
+    return KDL::Frame::DH_Craig1989(r.a, r.alpha, r.d, 0.0);
   };
   impl->chain.addSegment(KDL::Segment("base", KDL::Joint(KDL::Joint::Fixed), dh(0)));
   for (std::size_t i = 1; i <= 7; ++i) {

@@ -7,13 +7,9 @@
 #include <Eigen/Geometry>
 
 #include "csef/robot/panda.hpp"
+#include "csef/robot/panda_dh.hpp"
 
 namespace csef::robot {
-
-/// Flange offset along the frame-7 z axis (m).
-inline constexpr double kPandaFlangeOffset = 0.107;
-/// Franka Hand TCP offset along the flange z axis (m); its frame is also turned -pi/4 about z.
-inline constexpr double kPandaHandTcpOffset = 0.1034;
 
 /// The flange frame in the base frame for joint positions q (rad). At q = 0 the flange is at
 /// (0.088, 0, 0.926) m.

@@ -3,7 +3,9 @@
 //
 // The chain follows Franka's modified (Craig) DH table; the link masses, centres of mass
 // and inertias and the joint friction model are the identified ones of Gaz et al. 2019
-// (docs/simulation.md, section 1). KDL types stay in the source file: this header is Eigen only.
+// (docs/simulation.md, section 1). Every one of those facts is csef::robot's
+// (panda.hpp, panda_dh.hpp, panda_inertia.hpp, panda_friction.hpp): this model only turns
+// them into a KDL chain. KDL types stay in the source file: this header is Eigen only.
 //
 // Not thread-safe: the KDL solvers keep scratch space, so one model serves one thread.
 // Every call allocates nothing after create() (KDL's scratch arrays are sized there).
@@ -14,22 +16,27 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "csef/robot/panda.hpp"
+#include "csef/robot/panda_friction.hpp"
+#include "csef/robot/panda_inertia.hpp"
 #include "csef/runtime/result.hpp"
 
 namespace csef::sim {
 
-inline constexpr int kPandaJoints = 7;
-using Vector7 = Eigen::Matrix<double, 7, 1>;
-using Matrix7 = Eigen::Matrix<double, 7, 7>;
-using Jacobian6x7 = Eigen::Matrix<double, 6, 7>;
+// The simulation's names for csef::robot's Panda types (the same types).
+inline constexpr int kPandaJoints = robot::kPandaDof;
+using Vector7 = robot::Vector7d;
+using Matrix7 = robot::Matrix7d;
+using Jacobian6x7 = robot::Jacobian;
 
 /// What hangs on the flange, and where the controlled end-effector frame is.
 struct PandaModelOptions {
-  /// Add the Franka Hand's load (0.73 kg, Franka's documented end-effector parameters) to
-  /// link 7; off models the bare flange.
+  /// Add the Franka Hand's load (panda_link_inertia(8): 0.73 kg, Franka's documented
+  /// end-effector parameters) to link 7; off models the bare flange.
   bool with_hand = true;
   /// Flange-to-end-effector transform F_T_EE (m, rad). Default: the Franka Hand's TCP,
-  /// 0.1034 m along the flange z axis and rotated -pi/4 about it (Franka's documentation).
+  /// robot::kPandaHandTcpOffset (0.1034 m) along the flange z axis and rotated
+  /// robot::kPandaHandTcpYaw (-pi/4) about it (Franka's documentation).
   Eigen::Isometry3d flange_to_ee = default_flange_to_ee();
   /// Gravity in the base frame (m/s^2).
   Eigen::Vector3d gravity = Eigen::Vector3d(0.0, 0.0, -9.81);
@@ -37,21 +44,12 @@ struct PandaModelOptions {
   static Eigen::Isometry3d default_flange_to_ee();
 };
 
-/// The Panda's inertial parameters of one body in its link frame (Gaz et al. 2019).
-struct LinkInertia {
-  double mass;              ///< kg
-  Eigen::Vector3d com;      ///< centre of mass in the link frame, m
-  Eigen::Matrix3d inertia;  ///< about the centre of mass, link-frame axes, kg m^2
-};
-
-/// The identified parameters of link i = 1..7 (Gaz et al. 2019, table of inertial
-/// parameters), and the Franka Hand (i = 8, in the flange frame).
-LinkInertia panda_link_inertia(int link);
-
-/// Gaz et al. 2019's friction model (Nm), per joint:
-/// tau_f = phi1 / (1 + exp(-phi2 (dq + phi3))) - phi1 / (1 + exp(-phi2 phi3)),
-/// so tau_f(0) = 0; it opposes motion and is subtracted from the applied torque.
-Vector7 panda_friction(const Vector7& dq) noexcept;
+/// The Panda's inertial parameters of one body (csef::robot, Gaz et al. 2019).
+using LinkInertia = robot::PandaLinkInertia;
+/// Link i = 1..7 and the Franka Hand (i = 8); csef::robot's.
+using robot::panda_link_inertia;
+/// Gaz et al. 2019's joint friction (Nm); csef::robot's.
+using robot::panda_friction;
 
 class PandaModel {
  public:
