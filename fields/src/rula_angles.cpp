@@ -4,14 +4,15 @@
 #include <cmath>
 #include <numbers>
 
+#include "csef/fields/anthropometry.hpp"
+
 namespace csef::fields {
 namespace {
 
 constexpr double kDeg = 180.0 / std::numbers::pi;
 
-// Winter's upper-arm fraction of body height: the height a model's L1 implies.
-constexpr double kUpperArmFraction = 0.186;
-constexpr double kHalfShoulderFraction = 0.13;  // half of a ~0.26 H biacromial breadth
+// The deltoid's lateral extent beyond the joint centre, of body height (a project choice,
+// rula_options.hpp).
 constexpr double kSideFraction = 0.05;
 
 using Row = Eigen::Matrix<double, 1, 4>;
@@ -23,10 +24,11 @@ Result<RulaAngles> rula_angles(const UpperLimb4& model, const UpperLimb4::Joints
   if (!q.allFinite()) return make_error("rula_angles: q has a non-finite entry");
   if (auto v = validate(options); !v) return make_error(v.error());
 
-  const double height = model.segments().upper_arm / kUpperArmFraction;
+  // The height a model's L1 implies by Winter's upper-arm fraction.
+  const double height = model.segments().upper_arm / anthropometry::kUpperArm.length;
   RulaAngles a;
   a.midline_m = options.shoulder_half_width_m > 0.0 ? options.shoulder_half_width_m
-                                                    : kHalfShoulderFraction * height;
+                                                    : anthropometry::kHalfShoulderWidth * height;
   a.side_threshold_m =
       options.side_threshold_m >= 0.0 ? options.side_threshold_m : kSideFraction * height;
   a.reach_m = model.segments().upper_arm + model.segments().forearm;

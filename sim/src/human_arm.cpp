@@ -17,19 +17,25 @@
 #include <kdl/rotationalinertia.hpp>
 #include <kdl/segment.hpp>
 
+#include "csef/fields/anthropometry.hpp"
 #include "kdl_convert.hpp"
 
 namespace csef::sim {
 
 namespace {
 
-// Winter, Biomechanics and Motor Control of Human Movement, table 4.1 (docs/simulation.md):
+// Winter's segment fractions (fields/anthropometry.hpp, docs/conventions.md section 3):
 // segment mass / body mass, centre of mass from the proximal end / segment length, radius
 // of gyration about the centre of mass / segment length; segment lengths / body height.
-constexpr double kMassUpperArm = 0.028, kMassForearm = 0.016, kMassHand = 0.006;
-constexpr double kComUpperArm = 0.436, kComForearm = 0.430, kComHand = 0.506;
-constexpr double kGyrUpperArm = 0.322, kGyrForearm = 0.303, kGyrHand = 0.297;
-constexpr double kLenForearm = 0.146, kLenHand = 0.108, kLenGrasp = 0.200;  // of H
+namespace winter = fields::anthropometry;
+constexpr double kMassUpperArm = winter::kUpperArm.mass, kMassForearm = winter::kForearm.mass,
+                 kMassHand = winter::kHand.mass;
+constexpr double kComUpperArm = winter::kUpperArm.com, kComForearm = winter::kForearm.com,
+                 kComHand = winter::kHand.com;
+constexpr double kGyrUpperArm = winter::kUpperArm.gyration,
+                 kGyrForearm = winter::kForearm.gyration, kGyrHand = winter::kHand.gyration;
+constexpr double kLenForearm = winter::kForearm.length, kLenHand = winter::kHand.length,
+                 kLenGrasp = winter::kGraspLength;  // of H
 // Winter gives no axial radius of gyration; a slender segment's is small. Assumed.
 constexpr double kGyrAxial = 0.1;
 

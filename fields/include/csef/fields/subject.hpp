@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 
+#include "csef/fields/anthropometry.hpp"
 #include "csef/fields/joint_vector.hpp"
 #include "csef/fields/side.hpp"
 
@@ -18,9 +19,9 @@ struct ArmSegments {
   double forearm = 0.0;    ///< elbow to grasp point (forearm + half hand), L2
 
   /// Winter's anthropometric fractions of body height H (m): L1 = 0.186 H,
-  /// L2 = 0.146 H + 0.054 H (grasp point at mid-hand).
+  /// L2 = 0.146 H + 0.054 H (grasp point at mid-hand); anthropometry.hpp.
   static ArmSegments from_height(double height_m) noexcept {
-    return {0.186 * height_m, 0.200 * height_m};
+    return {anthropometry::kUpperArm.length * height_m, anthropometry::kGraspLength * height_m};
   }
 };
 
