@@ -1,10 +1,10 @@
 // file_sizes: what `csef inspect` prints, without reading any layer data.
-#include <exception>
 #include <filesystem>
 #include <system_error>
 
 #include "csef/formats/hdf5_io.hpp"
 #include "hdf5_error.hpp"
+#include "hdf5_guard.hpp"
 #include "hdf5_handle.hpp"
 #include "open_file.hpp"
 #include "schema_reader.hpp"
@@ -12,8 +12,7 @@
 namespace csef::formats {
 
 Result<FileSizes> file_sizes(const std::string& path) {
-  try {
-    detail::ErrorSilencer silence;
+  return detail::hdf5_guarded(path, "reading", [&]() -> Result<FileSizes> {
     auto file = detail::open_for_read(path);
     if (!file) return make_error(file.error());
     auto header = detail::read_schema_header(file->get());
@@ -38,11 +37,7 @@ Result<FileSizes> file_sizes(const std::string& path) {
       sizes.raw_bytes += static_cast<std::uint64_t>(points) * bytes;
     }
     return sizes;
-  } catch (const std::exception& e) {
-    return make_error(path + ": " + e.what());
-  } catch (...) {
-    return make_error(path + ": unexpected error");
-  }
+  });
 }
 
 }  // namespace csef::formats

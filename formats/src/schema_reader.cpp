@@ -5,14 +5,13 @@
 #include "schema_reader.hpp"
 
 #include <algorithm>
-#include <exception>
 #include <limits>
-#include <new>
 
 #include "attributes.hpp"
 #include "csef/formats/checksum.hpp"
 #include "csef/formats/hdf5_io.hpp"
 #include "csef/formats/schema.hpp"
+#include "hdf5_guard.hpp"
 #include "hdf5_handle.hpp"
 #include "open_file.hpp"
 #include "read_helpers.hpp"
@@ -149,20 +148,13 @@ Result<FieldFile> read_schema(hid_t file) {
 namespace csef::formats {
 
 Result<FieldFile> read_field(const std::string& path) {
-  try {
-    detail::ErrorSilencer silence;
+  return detail::hdf5_guarded(path, "reading", [&]() -> Result<FieldFile> {
     auto file = detail::open_for_read(path);
     if (!file) return make_error(file.error());
     auto field = detail::read_schema(file->get());
     if (!field) return make_error(path + ": " + field.error());
     return field;
-  } catch (const std::bad_alloc&) {
-    return make_error(path + ": out of memory while reading");
-  } catch (const std::exception& e) {
-    return make_error(path + ": " + e.what());
-  } catch (...) {
-    return make_error(path + ": unexpected error while reading");
-  }
+  });
 }
 
 }  // namespace csef::formats

@@ -1,12 +1,10 @@
 // write_field: validate, then write into a temporary and rename it over the target.
 #include <cmath>
-#include <exception>
-#include <new>
 #include <optional>
 
 #include "atomic_file.hpp"
 #include "csef/formats/hdf5_io.hpp"
-#include "hdf5_handle.hpp"
+#include "hdf5_guard.hpp"
 #include "quantize.hpp"
 #include "schema_writer.hpp"
 
@@ -14,7 +12,7 @@ namespace csef::formats {
 
 Result<void> write_field(const std::string& path, const FieldFile& field,
                          const WriteOptions& options) {
-  try {
+  return detail::hdf5_guarded(path, "writing", [&]() -> Result<void> {
     if (auto r = validate_field(field); !r) return make_error(path + ": " + r.error());
     if (options.deflate_level < 0 || options.deflate_level > 9) {
       return make_error(path + ": deflate_level " + std::to_string(options.deflate_level) +
@@ -31,7 +29,6 @@ Result<void> write_field(const std::string& path, const FieldFile& field,
       quantized = std::move(q).value();
     }
     const FieldFile& stored = quantized ? *quantized : field;
-    detail::ErrorSilencer silence;
     auto atomic = detail::AtomicFile::prepare(path);
     if (!atomic) return make_error(atomic.error());
     // On failure `atomic` goes out of scope and removes the partial temporary file.
@@ -39,13 +36,7 @@ Result<void> write_field(const std::string& path, const FieldFile& field,
       return make_error(path + ": " + r.error());
     }
     return atomic->commit();
-  } catch (const std::bad_alloc&) {
-    return make_error(path + ": out of memory while writing");
-  } catch (const std::exception& e) {
-    return make_error(path + ": " + e.what());
-  } catch (...) {
-    return make_error(path + ": unexpected error while writing");
-  }
+  });
 }
 
 }  // namespace csef::formats
