@@ -16,6 +16,7 @@
 
 #include "csef/formats/hdf5_io.hpp"
 #include "csef/formats/octomap_io.hpp"
+#include "csef/formats/schema.hpp"
 #include "octomap_ergo_tree.hpp"
 #include "octomap_ot_file.hpp"
 #include "octomap_text.hpp"
@@ -124,7 +125,7 @@ Result<FieldFile> read_ergo_octree(const std::string& path, float penalty,
     out.axes.push_back(make_axis("x", "x in the shoulder frame", box.lo[0], box.hi[0], r));
     out.axes.push_back(make_axis("y", "y in the shoulder frame", box.lo[1], box.hi[1], r));
     out.axes.push_back(make_axis("z", "z in the shoulder frame", box.lo[2], box.hi[2], r));
-    out.value.name = "value";
+    out.value.name = schema::kValueLayer;
     out.value.units = "rad";
     out.value.long_name = "task-space ergonomic field F_e";
     out.value.data.assign(static_cast<std::size_t>(total), penalty);

@@ -43,9 +43,9 @@ Result<FieldFile> quantize_field(const FieldFile& field, double error) {
   // (the data of such a file are quantised to that bound already, and now to this one).
   out.attributes.erase(
       std::remove_if(out.attributes.begin(), out.attributes.end(),
-                     [](const Attribute& a) { return a.name == kQuantizeErrorAttr; }),
+                     [](const Attribute& a) { return a.name == schema::kQuantizeErrorAttr; }),
       out.attributes.end());
-  out.attributes.push_back({std::string(kQuantizeErrorAttr), error});
+  out.attributes.push_back({std::string(schema::kQuantizeErrorAttr), error});
   return out;
 }
 

@@ -2,18 +2,14 @@
 // lossy mode of write_field, WriteOptions::quantize_error; see quantize.cpp).
 #pragma once
 
-#include <string_view>
-
 #include "csef/formats/field_file.hpp"
+#include "csef/formats/schema.hpp"
 #include "csef/runtime/result.hpp"
 
 namespace csef::formats::detail {
 
-/// Root attribute recording the bound, float64, field units (docs/formats.md).
-inline constexpr std::string_view kQuantizeErrorAttr = "quantize_error";
-
 /// A copy of `field` with every value within `error` of the given one and gradient component k
-/// within error / h_k, recording `error` in the root attribute kQuantizeErrorAttr. Extra
+/// within error / h_k, recording `error` in the root attribute schema::kQuantizeErrorAttr. Extra
 /// layers stay exact. Fails (one line) unless error is finite and > 0.
 Result<FieldFile> quantize_field(const FieldFile& field, double error);
 

@@ -186,7 +186,7 @@ bool is_reserved_dataset(const std::string& name) noexcept {
 
 Result<void> validate_field(const FieldFile& field) {
   if (field.kind.empty()) return make_error("kind is empty (expected e.g. \"csef\" or \"tsef\")");
-  if (auto r = check_text("kind", field.kind); !r) return r;
+  if (auto r = check_text(schema::kKindAttr, field.kind); !r) return r;
 
   std::set<std::string> names;  // axes and layers share the root group's namespace
   if (auto r = check_axes(field, names); !r) return r;

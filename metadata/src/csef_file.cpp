@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "csef/formats/schema.hpp"
 #include "csef/metadata/attribute_names.hpp"
 #include "csef/metadata/attributes.hpp"
 
@@ -15,10 +16,10 @@ formats::FieldFile make_csef_file(const baker::BakeJob& c, baker::CsefArmBake us
   const int d = baked.grid.dim();
   for (int i = 0; i < d; ++i)
     f.axes.push_back({model.joint_names[i], "rad", model.joint_long_names[i], baked.grid.axes[i]});
-  f.value = {"value", "rad", "ergonomic field f_e (weighted joint-space distance to Omega)", 1,
+  f.value = {formats::schema::kValueLayer, "rad", "ergonomic field f_e (weighted joint-space distance to Omega)", 1,
              std::move(baked.values)};
   if (!baked.gradients.empty())
-    f.gradient = formats::Layer{"gradient", "1", "gradient of f_e with respect to q", d,
+    f.gradient = formats::Layer{formats::schema::kGradientLayer, "1", "gradient of f_e with respect to q", d,
                                 std::move(baked.gradients)};
   using formats::Attribute;
   const fields::CsefDefinition& e = used.csef;

@@ -1,6 +1,7 @@
 #include "csef/metadata/tsef_file.hpp"
 
 #include "csef/baker/bake_tsef_switches.hpp"
+#include "csef/formats/schema.hpp"
 #include "csef/metadata/attribute_names.hpp"
 #include "csef/metadata/attributes.hpp"
 #include "csef/metadata/csef_file.hpp"
@@ -23,11 +24,11 @@ formats::FieldFile make_tsef_file(const baker::BakeJob& c, const baker::TsefArmB
   for (int i = 0; i < b.task_dim; ++i)
     f.axes.push_back({names[i], "m", long_names[i], b.grid.axes[i]});
   f.value = {
-      "value", "rad",
+      formats::schema::kValueLayer, "rad",
       "task-space ergonomic field F_e (min of f_e over the IK solutions; penalty if unreachable)",
       1, b.value};
   f.gradient =
-      formats::Layer{"gradient", "rad m-1", "analytic gradient of F_e: grad f_e(q*)^T J#_lambda",
+      formats::Layer{formats::schema::kGradientLayer, "rad m-1", "analytic gradient of F_e: grad f_e(q*)^T J#_lambda",
                      b.task_dim, b.gradient};
   f.extra_layers.push_back(
       {kLayerQStar, "rad", "ergonomic projection q*(p), the minimiser", b.dof, b.q_star});

@@ -259,13 +259,14 @@ void bind_field(py::module_& m) {
           "values", [](const Field& f) { return layer_array(f.open().file, f.open().file.value); },
           "the node values f_e, float32 of shape (n0, ..., nD-1) (weighted rad)")
       .def_property_readonly(
-          "q_star", [](const Field& f) { return optional_layer(f, "q_star"); },
+          "q_star", [](const Field& f) { return optional_layer(f, metadata::kLayerQStar); },
           "tsef: q* per voxel (rad), shape (n0, .., dof); None otherwise")
       .def_property_readonly(
-          "branch_count", [](const Field& f) { return optional_layer(f, "branch_count"); },
+          "branch_count",
+          [](const Field& f) { return optional_layer(f, metadata::kLayerBranchCount); },
           "tsef: feasible IK branches per voxel; None otherwise")
       .def_property_readonly(
-          "reachable", [](const Field& f) { return optional_layer(f, "reachable"); },
+          "reachable", [](const Field& f) { return optional_layer(f, metadata::kLayerReachable); },
           "tsef: 1 where reachable within the joint limits, else 0; None otherwise")
       .def("sample", &sample, py::arg("q"), py::arg("check") = true,
            "Looks the field up at q: shape (D,) -> csef.Sample(value, gradient, status); shape "

@@ -13,6 +13,7 @@
 #include <string>
 
 #include "csef/formats/field_file.hpp"
+#include "csef/formats/schema.hpp"
 #include "csef/runtime/any_grid.hpp"
 #include "csef/runtime/result.hpp"
 
@@ -20,8 +21,9 @@ namespace csef::formats {
 
 /// OctoMap tree type name (the "id" line of the .ot header) of tree (a).
 inline constexpr const char* kErgoOcTreeType = "csef::ErgoOcTree";
-/// Name of the extra layer holding the reachability mask (1 component, 1.0 or 0.0).
-inline constexpr const char* kReachableLayer = "reachable";
+/// Name of the extra layer holding the reachability mask (1 component, 1.0 or 0.0): the
+/// schema's name.
+inline constexpr const char* kReachableLayer = schema::kReachableLayer;
 /// Default F_e quantum (rad): stored values are multiples of it, so that uniform octants
 /// compare equal and prune.
 inline constexpr double kDefaultErgoQuantum = 1e-3;

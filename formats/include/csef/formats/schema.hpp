@@ -26,8 +26,16 @@ inline constexpr const char* kChecksumAttr = "checksum";   ///< string, layers o
 // Fixed layer names.
 inline constexpr const char* kValueLayer = "value";
 inline constexpr const char* kGradientLayer = "gradient";
+/// The reachability mask of a TSEF (1 component, 1.0 or 0.0), which the OctoMap trees
+/// (octomap_io.hpp) read and write as well as csef::metadata.
+inline constexpr const char* kReachableLayer = "reachable";
 
-/// True for names write_field reserves at the root: the attributes above.
+// Root attribute of a lossy file (written by write_field when WriteOptions::quantize_error
+// > 0; an ordinary, unreserved attribute that read_field returns): the bound, float64, field
+// units (docs/formats.md, "Lossy mode").
+inline constexpr const char* kQuantizeErrorAttr = "quantize_error";
+
+/// True for names write_field reserves at the root: the attributes before kQuantizeErrorAttr.
 bool is_reserved_attribute(const std::string& name) noexcept;
 /// True for dataset names reserved for component dimension scales: "component" and
 /// "component_<digits>".

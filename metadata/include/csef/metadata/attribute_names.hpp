@@ -4,6 +4,8 @@
 // (fields::ModelParameters, e.g. "upper_arm_length_m", "arm", "link_lengths_m").
 #pragma once
 
+#include "csef/formats/schema.hpp"
+
 namespace csef::metadata {
 
 // What the field is.
@@ -54,7 +56,8 @@ inline constexpr const char* kConfigText = "config_text";
 inline constexpr const char* kLayerQStar = "q_star";
 inline constexpr const char* kLayerBranchCount = "branch_count";
 inline constexpr const char* kLayerRunnerUp = "runner_up";
-inline constexpr const char* kLayerReachable = "reachable";
+/// "reachable": the schema's name (the OctoMap trees of csef::formats read and write it too).
+inline constexpr const char* kLayerReachable = formats::schema::kReachableLayer;
 inline constexpr const char* kLayerBranchSwitch = "branch_switch";
 
 }  // namespace csef::metadata
