@@ -10,7 +10,7 @@ namespace csef::baker {
 Result<std::vector<double>> squared_distance_transform(const GridSpec& grid, std::vector<double> f,
                                                        const std::vector<double>& axis_weight,
                                                        int threads) {
-  if (std::string bad = detail::check_grid(grid); !bad.empty()) return make_error(bad);
+  if (auto ok = detail::check_grid(grid); !ok) return make_error(ok.error());
   const int d = grid.dim();
   if (f.size() != grid.node_count())
     return make_error("distance transform: " + std::to_string(f.size()) + " values for " +

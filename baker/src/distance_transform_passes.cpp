@@ -91,12 +91,13 @@ void transform_pass(const GridSpec& grid, int axis, double a, double* values,
   });
 }
 
-std::string check_grid(const GridSpec& grid) {
+Result<void> check_grid(const GridSpec& grid) {
   const int d = grid.dim();
-  if (d < 1 || d > 7) return "grid: " + std::to_string(d) + " axes, need 1 to 7";
+  if (d < 1 || d > 7) return make_error("grid: " + std::to_string(d) + " axes, need 1 to 7");
   for (int i = 0; i < d; ++i)
     if (!grid.axes[i].valid())
-      return "grid axis " + std::to_string(i + 1) + ": needs finite min < max and count >= 2";
+      return make_error("grid axis " + std::to_string(i + 1) +
+                        ": needs finite min < max and count >= 2");
   return {};
 }
 

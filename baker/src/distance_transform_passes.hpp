@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "csef/baker/grid_spec.hpp"
+#include "csef/runtime/result.hpp"
 
 namespace csef::baker::detail {
 
@@ -80,7 +81,8 @@ void scatter(const T* buf, const LineBlock& b, T* dst) noexcept {
 void transform_pass(const GridSpec& grid, int axis, double a, double* values,
                     std::uint64_t* features, int threads);
 
-/// Empty when the grid has 1..7 valid axes, else one line naming the fault.
-std::string check_grid(const GridSpec& grid);
+/// Succeeds when the grid has 1..7 valid axes (finite min < max, count >= 2); otherwise the
+/// error is one line naming the fault (the axis count, or the first bad axis, 1-based).
+Result<void> check_grid(const GridSpec& grid);
 
 }  // namespace csef::baker::detail

@@ -70,7 +70,7 @@ Result<std::vector<float>> region_distance_field(const GridSpec& grid,
                                                  const std::vector<double>& level,
                                                  const fields::JointVector& weights,
                                                  bool signed_inside, int threads) {
-  if (std::string bad = detail::check_grid(grid); !bad.empty()) return make_error(bad);
+  if (auto ok = detail::check_grid(grid); !ok) return make_error(ok.error());
   const int d = grid.dim();
   const std::uint64_t nodes = grid.node_count();
   if (level.size() != nodes)
