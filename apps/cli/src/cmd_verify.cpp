@@ -1,22 +1,14 @@
-// csef verify FILE: rebuild the analytic field from the file's metadata and compare.
-#include <algorithm>
-#include <cmath>
+// csef verify FILE: options, verify::verify_file (which picks the verifier), printing.
 #include <iomanip>
 #include <ostream>
 #include <sstream>
-#include <variant>
 #include <vector>
 
 #include "command_line.hpp"
 #include "csef/baker/grid_spec.hpp"
 #include "csef/cli/parse.hpp"
-#include "csef/formats/hdf5_io.hpp"
-#include "csef/metadata/attribute_names.hpp"
-#include "csef/metadata/attributes.hpp"
-#include "csef/metadata/csef_file.hpp"
-#include "csef/verify/csef_verify.hpp"
-#include "csef/verify/region_verify.hpp"
-#include "csef/verify/tsef_verify.hpp"
+#include "csef/formats/field_file.hpp"
+#include "csef/verify/verify_file.hpp"
 
 namespace csef::cli {
 namespace po = boost::program_options;
@@ -47,7 +39,7 @@ int run_verify(const Args& args, std::ostream& out, std::ostream& err) {
   if (p.help) return kExitOk;
   if (!p.ok) return kExitBadInput;
 
-  VerifyOptions options;
+  FileVerifyOptions options;
   Result<long long> n = parse_integer(p.vm["samples"].as<std::string>(), 1, 1'000'000'000);
   if (!n) return err << "csef verify: --samples: " << n.error() << "\n", kExitBadInput;
   options.samples = static_cast<std::uint64_t>(n.value());
@@ -67,22 +59,15 @@ int run_verify(const Args& args, std::ostream& out, std::ostream& err) {
   const std::string path = p.vm["file"].as<std::string>();
   Result<formats::FieldFile> file = load_field(path);
   if (!file) return err << "csef verify: " << file.error() << "\n", kExitBadInput;
-  // A lossy file (docs/formats.md, "Lossy mode") states its bound on |stored - baked|; the
-  // checks of every kind allow it on the stored values.
-  if (const formats::Attribute* q = file->find_attribute("quantize_error")) {
-    const double* e = std::get_if<double>(&q->value);
-    options.quantize_error = e ? *e : NAN;
-  }
-  const bool lossy = options.quantize_error != 0.0;
-  if (file->kind == "tsef") {
-    TsefVerifyOptions to;
-    to.voxels = std::min<std::uint64_t>(options.samples, 60);
-    to.seed = options.seed;
-    if (options.tolerance >= 0) to.tolerance = options.tolerance;
-    to.quantize_error = options.quantize_error;
-    Result<TsefVerifyReport> r = verify_tsef(file.value(), to);
-    if (!r) return err << "csef verify: " << path << ": " << r.error() << "\n", kExitBadInput;
-    out << std::setprecision(4);
+  Result<FileVerifyReport> checked = verify_file(file.value(), options);
+  if (!checked)
+    return err << "csef verify: " << path << ": " << checked.error() << "\n", kExitBadInput;
+  const FileVerifyReport& v = checked.value();
+  const bool lossy = v.quantize_error != 0.0;
+  out << std::setprecision(4);
+  if (v.verifier == FileVerifier::Tsef) {
+    const TsefVerifyReport* r = &v.tsef;
+    const TsefVerifyOptions& to = v.tsef_options;
     out << "verify " << path
         << " against a brute-force ergonomic IK (dense joint sampling, "
            "Newton projection, nullspace descent)\n"
@@ -97,20 +82,9 @@ int run_verify(const Args& args, std::ostream& out, std::ostream& err) {
     out << "\n" << (r->passed ? "PASS" : "FAIL") << "\n";
     return r->passed ? kExitOk : kExitCheckFailed;
   }
-  if (file->kind != "csef")
-    return err << "csef verify: " << path << ": kind '" << file->kind
-               << "' is not verified by this version (expected csef)\n",
-           kExitBadInput;
-  if (Result<std::string> region = metadata::string_attribute(file.value(), metadata::kRegion);
-      region && region.value() == "assessor") {
-    RegionVerifyOptions ro;
-    ro.nodes = std::min<std::uint64_t>(options.samples, 2000);
-    ro.seed = options.seed;
-    ro.tolerance = options.tolerance;
-    ro.quantize_error = options.quantize_error;
-    Result<RegionVerifyReport> r = verify_assessor_field(file.value(), ro);
-    if (!r) return err << "csef verify: " << path << ": " << r.error() << "\n", kExitBadInput;
-    out << std::setprecision(4);
+  if (v.verifier == FileVerifier::Assessor) {
+    const RegionVerifyReport* r = &v.assessor;
+    const RegionVerifyOptions& ro = v.assessor_options;
     const LipschitzReport& l = r->lipschitz;
     std::vector<double> qa(file->axes.size()), qb(file->axes.size());
     baker::GridSpec g;
@@ -149,19 +123,12 @@ int run_verify(const Args& args, std::ostream& out, std::ostream& err) {
     out << (r->passed ? "PASS" : "FAIL") << "\n";
     return r->passed ? kExitOk : kExitCheckFailed;
   }
-  Result<fields::CsefDefinition> field = metadata::csef_from_file(file.value());
-  if (!field) return err << "csef verify: " << path << ": " << field.error() << "\n", kExitBadInput;
-  Result<runtime::AnyGrid> grid = formats::to_runtime_grid(file.value());
-  if (!grid) return err << "csef verify: " << path << ": " << grid.error() << "\n", kExitBadInput;
-
-  const VerifyReport r = verify_csef(field.value(), grid.value(), options);
-  out << std::setprecision(4);
+  const VerifyReport& r = v.csef;
   out << "verify " << path << " against the analytic CSEF from its metadata\n";
   print(out, "  random points ", r.random_points);
   print(out, "  cell midpoints", r.cell_midpoints);
   out << "  tolerance " << r.tolerance << " rad (default bound " << r.bound;
-  if (options.quantize_error != 0.0)
-    out << ", of which the lossy file's quantize_error " << options.quantize_error;
+  if (lossy) out << ", of which the lossy file's quantize_error " << v.quantize_error;
   out << ")\n";
   out << (r.passed ? "PASS" : "FAIL") << "\n";
   return r.passed ? kExitOk : kExitCheckFailed;
