@@ -9,7 +9,9 @@ csef_add_library(baker
     src/bake_tsef_switches.cpp
     src/bake_csef.cpp
     src/bake_region.cpp
+    src/resolved_job.cpp
     src/bake_job.cpp
+    src/baked_grid.cpp
   PUBLIC csef_fields csef_runtime
   PRIVATE OpenMP::OpenMP_CXX)
 # Exact weighted distance transforms (docs/distance_transform.md).

@@ -176,9 +176,9 @@ std::optional<Error> read_tsef(const Reader& r, baker::BakeJob& c) {
   return std::nullopt;
 }
 
-}  // namespace
-
-Result<baker::BakeJob> load_bake_config(const std::string& path) {
+// The config read and checked key by key into the job, without building its models (the
+// callers below do: a check of the limits, or the full resolution).
+Result<baker::BakeJob> read_bake_config(const std::string& path) {
   Result<std::string> content = read_config_text(path);
   if (!content) return make_error(content.error());
   baker::BakeJob c;
@@ -208,8 +208,8 @@ Result<baker::BakeJob> load_bake_config(const std::string& path) {
   };
   read(r, "field.kind", c.kind, word, err);
   if (err) return *err;
-  if (c.kind != "csef" && c.kind != "tsef")
-    return r.bad("field.kind", "unknown field kind (expected csef or tsef)");
+  const std::optional<baker::FieldKind> field_kind = baker::field_kind_from_string(c.kind);
+  if (!field_kind) return r.bad("field.kind", "unknown field kind (expected csef or tsef)");
   if (!r.has("field.model")) return r.missing("field.model", fields::model_names());
   c.model = std::string(trim(r.raw("field.model")));
   const fields::ModelEntry* model = fields::find_model(c.model);
@@ -359,7 +359,7 @@ Result<baker::BakeJob> load_bake_config(const std::string& path) {
   }
   read(r, "grid.store_gradient", c.store_gradient, parse_bool, err);
   if (err) return *err;
-  if (c.kind == "tsef") {
+  if (*field_kind == baker::FieldKind::Tsef) {
     if (auto e = read_tsef(r, c)) return *e;
   } else {
     for (const char* key : {"grid.spacing", "task.p0", "output.octomap"})
@@ -372,11 +372,26 @@ Result<baker::BakeJob> load_bake_config(const std::string& path) {
     if (!(e.value() >= 0.0)) return r.bad("output.quantize_error", "must be >= 0 (field units)");
     c.quantize_error = e.value();
   }
+  return c;
+}
 
+}  // namespace
+
+Result<baker::BakeJob> load_bake_config(const std::string& path) {
+  Result<baker::BakeJob> c = read_bake_config(path);
+  if (!c) return c;
   // The model's limits must be sane for the grid to span them.
-  Result<fields::ModelInfo> m = baker::model_info(c);
+  Result<fields::ModelInfo> m = baker::model_info(c.value());
   if (!m) return make_error(path + ": " + m.error());
   return c;
+}
+
+Result<baker::ResolvedJob> load_job(const std::string& path) {
+  Result<baker::BakeJob> c = read_bake_config(path);
+  if (!c) return make_error(c.error());
+  // Resolving builds the first arm's model first: a model whose limits are not sane fails
+  // with load_bake_config's "<path>: <error>".
+  return baker::resolve_job(c.value());
 }
 
 }  // namespace csef::config

@@ -14,7 +14,7 @@ std::string arm_output_path(const std::string& path, fields::Side side, bool sev
   return path.substr(0, dot) + suffix + path.substr(dot);
 }
 
-Result<std::vector<BakeProduct>> csef_job_files(const baker::BakeJob& job,
+Result<std::vector<BakeProduct>> csef_job_files(const baker::ResolvedJob& job,
                                                 const std::string& output,
                                                 const baker::BakeOptions& options) {
   Result<std::vector<baker::CsefArmBake>> bakes = baker::bake_csef_job(job, options);
@@ -25,13 +25,21 @@ Result<std::vector<BakeProduct>> csef_job_files(const baker::BakeJob& job,
     p.side = b.side;
     p.path = arm_output_path(output, b.side, job.arms.size() > 1);
     p.stats = b.field.stats;
-    p.file = make_csef_file(job, std::move(b));
+    p.file = make_csef_file(job.definition, std::move(b));
     products.push_back(std::move(p));
   }
   return products;
 }
 
-Result<std::vector<TsefProduct>> tsef_job_files(const baker::BakeJob& job,
+Result<std::vector<BakeProduct>> csef_job_files(const baker::BakeJob& job,
+                                                const std::string& output,
+                                                const baker::BakeOptions& options) {
+  Result<baker::ResolvedJob> resolved = baker::resolve_job(job);
+  if (!resolved) return make_error(resolved.error());
+  return csef_job_files(resolved.value(), output, options);
+}
+
+Result<std::vector<TsefProduct>> tsef_job_files(const baker::ResolvedJob& job,
                                                 const std::string& output,
                                                 const baker::TsefBakeOptions& options) {
   Result<std::vector<baker::TsefArmBake>> bakes = baker::bake_tsef_job(job, options);
@@ -42,10 +50,18 @@ Result<std::vector<TsefProduct>> tsef_job_files(const baker::BakeJob& job,
     p.side = b.side;
     p.path = arm_output_path(output, b.side, job.arms.size() > 1);
     p.stats = b.bake.stats;
-    p.file = make_tsef_file(job, b);
+    p.file = make_tsef_file(job.definition, b);
     products.push_back(std::move(p));
   }
   return products;
+}
+
+Result<std::vector<TsefProduct>> tsef_job_files(const baker::BakeJob& job,
+                                                const std::string& output,
+                                                const baker::TsefBakeOptions& options) {
+  Result<baker::ResolvedJob> resolved = baker::resolve_job(job);
+  if (!resolved) return make_error(resolved.error());
+  return tsef_job_files(resolved.value(), output, options);
 }
 
 }  // namespace csef::metadata

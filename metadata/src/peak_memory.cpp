@@ -46,19 +46,19 @@ std::uint64_t resident_bytes() noexcept {
   return mul(resident, static_cast<std::uint64_t>(page));
 }
 
-Result<PeakPlan> plan_peak(const baker::BakeJob& job) {
+PeakPlan plan_peak(const baker::ResolvedJob& job) {
+  const baker::BakeJob& d = job.definition;
   PeakPlan plan;
   plan.resident = resident_bytes();
-  const auto arms = static_cast<std::uint64_t>(std::max<std::size_t>(job.arms.size(), 1));
-  if (job.kind == "tsef") {
-    const fields::Side side = job.arms.empty() ? fields::Side::Right : job.arms.front();
-    Result<fields::TsefDefinition> def = baker::tsef_definition(job, side);
-    if (!def) return make_error(def.error());
-    Result<baker::GridSpec> grid = baker::tsef_grid(def.value(), job.spacing);
-    if (!grid) return make_error(job.path + ": " + grid.error());
-    const std::uint64_t n = grid->node_count();
-    const auto dof = static_cast<std::uint64_t>(def->dof());
-    const auto td = static_cast<std::uint64_t>(def->task_dim());
+  // A job of no arms bakes nothing: only what is resident counts.
+  if (job.arms.empty()) return plan;
+  const auto arms = static_cast<std::uint64_t>(job.arms.size());
+  const baker::ResolvedArm& first = job.arms.front();
+  if (job.kind == baker::FieldKind::Tsef) {
+    const fields::TsefDefinition& def = *first.tsef;
+    const std::uint64_t n = first.grid.node_count();
+    const auto dof = static_cast<std::uint64_t>(def.dof());
+    const auto td = static_cast<std::uint64_t>(def.task_dim());
     plan.nodes = n;
     // The bake (bake_tsef.hpp): value, runner_up, q_star, gradient as float; count,
     // reachable, best branch as bytes. Its file image (tsef_file.hpp): the same floats and
@@ -71,23 +71,16 @@ Result<PeakPlan> plan_peak(const baker::BakeJob& job) {
     // at a time with its serialised bytes: at most a leaf per voxel, ~40 bytes a node with
     // the allocator's overhead, inner nodes (1/7 more), and the bytes of the .ot file.
     std::uint64_t write = hdf5_write_bytes(mul(n, 4 * (5 + dof + td)));
-    if (job.octomap && td == 3) write = std::max(write, mul(n, 96));
+    if (d.octomap && td == 3) write = std::max(write, mul(n, 96));
     plan.write = add(mul(file, arms), write);
     return plan;
   }
-  Result<baker::GridSpec> grid = make_error("no grid");
-  {
-    // The joint limits do not change the node count: any box with job.points will do.
-    const int d = static_cast<int>(job.points.size());
-    if (d < 1 || d > runtime::kMaxDim) return make_error(job.path + ": grid: need 1..7 axes");
-    grid = baker::make_grid(fields::JointVector::Zero(d), fields::JointVector::Ones(d), job.points);
-    if (!grid) return make_error(job.path + ": grid: " + grid.error());
-  }
-  const std::uint64_t n = grid->node_count();
-  const auto d = static_cast<std::uint64_t>(grid->dim());
+  // Every arm's grid has the job's node counts (the limits do not change them).
+  const std::uint64_t n = first.grid.node_count();
+  const auto dim = static_cast<std::uint64_t>(first.grid.dim());
   plan.nodes = n;
   // The baked values (and gradients) move into the file image: one copy per arm.
-  const std::uint64_t file = mul(n, 4 * (1 + (job.store_gradient ? d : 0)));
+  const std::uint64_t file = mul(n, 4 * (1 + (d.store_gradient ? dim : 0)));
   // An assessor region's bake also holds the sampled level (double), the transform's node
   // arrays (distance, feature index, the crossings' per-axis distances) and, for the
   // gradient, the central differences: 64 bytes a node on top of its result, measured

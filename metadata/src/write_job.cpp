@@ -9,13 +9,14 @@
 namespace csef::metadata {
 namespace {
 
-formats::WriteOptions write_options(const baker::BakeJob& job) {
+formats::WriteOptions write_options(const baker::ResolvedJob& job) {
   formats::WriteOptions o;
-  o.quantize_error = job.quantize_error;
+  o.quantize_error = job.definition.quantize_error;
   return o;
 }
 
-Result<std::vector<WrittenField>> write_tsef(const baker::BakeJob& job, const std::string& output,
+Result<std::vector<WrittenField>> write_tsef(const baker::ResolvedJob& job,
+                                             const std::string& output,
                                              const baker::BakeOptions& options) {
   baker::TsefBakeOptions t;
   t.threads = options.threads;
@@ -30,9 +31,10 @@ Result<std::vector<WrittenField>> write_tsef(const baker::BakeJob& job, const st
   for (const TsefProduct& p : products.value()) {
     Result<std::string> h5 = files.stage(p.path);
     if (!h5) return make_error(h5.error());
-    if (Result<void> w = formats::write_field(h5.value(), p.file, write_options(job)); !w) return fail(w.error());
+    if (Result<void> w = formats::write_field(h5.value(), p.file, write_options(job)); !w)
+      return fail(w.error());
     WrittenField f{p.path, p.side, p.file.kind, p.file.axes, {}, std::nullopt, p.stats};
-    if (job.octomap) {
+    if (job.definition.octomap) {
       const std::string ergo = with_suffix(p.path, ".ot"), color = with_suffix(p.path, ".color.ot");
       Result<std::string> e = files.stage(ergo);
       if (!e) return make_error(e.error());
@@ -61,14 +63,21 @@ std::string with_suffix(const std::string& path, const std::string& suffix) {
 
 Result<std::vector<WrittenField>> write_job(const baker::BakeJob& job, const std::string& output,
                                             const baker::BakeOptions& options) {
+  Result<baker::ResolvedJob> resolved = baker::resolve_job(job);
+  if (!resolved) return make_error(resolved.error());
+  return write_job(resolved.value(), output, options);
+}
+
+Result<std::vector<WrittenField>> write_job(const baker::ResolvedJob& job,
+                                            const std::string& output,
+                                            const baker::BakeOptions& options) {
   // max_memory bounds the whole run's peak, planned before anything is baked
-  // (peak_memory.hpp). A job whose grid cannot be planned gets the bake's own error below.
-  if (Result<PeakPlan> plan = plan_peak(job); plan)
-    if (Result<void> ok = check_peak(job, plan.value(), options.max_memory); !ok)
-      return make_error(ok.error());
-  if (job.kind == "tsef") return write_tsef(job, output, options);
+  // (peak_memory.hpp).
+  if (Result<void> ok = check_peak(job.definition, plan_peak(job), options.max_memory); !ok)
+    return make_error(ok.error());
+  if (job.kind == baker::FieldKind::Tsef) return write_tsef(job, output, options);
   baker::BakeOptions o = options;
-  o.store_gradient = job.store_gradient;
+  o.store_gradient = job.definition.store_gradient;
   Result<std::vector<BakeProduct>> products = csef_job_files(job, output, o);
   if (!products) return make_error(products.error());
   // Every arm is baked before the first file is written, and all are staged before any is

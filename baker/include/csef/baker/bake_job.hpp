@@ -1,7 +1,8 @@
 // BakeJob: one bake as a library-level definition (a subject, a task, a field definition, a
 // grid, the outputs), independent of where it came from: apps/ parses an INI file into it
-// (docs/configs.md), a program may fill it in code. bake_csef_job / bake_tsef_job bake every
-// arm of it in memory; csef::metadata turns the results into field files.
+// (docs/configs.md), a program may fill it in code. resolve_job (resolved_job.hpp) checks it
+// and builds its models, definitions and grids once; bake_csef_job / bake_tsef_job bake every
+// arm of the resolved job in memory; csef::metadata turns the results into field files.
 #pragma once
 
 #include <optional>
@@ -29,7 +30,9 @@ struct AssessorRegion {
 struct BakeJob {
   std::string path;           ///< where the definition came from (a config file), recorded in files
   std::string text;           ///< its full text, recorded in files ("" when built in code)
-  std::string kind = "csef";  ///< "csef" (joint space) or "tsef" (task space)
+  /// "csef" (joint space) or "tsef" (task space): FieldKind's names (resolved_job.hpp), which
+  /// resolve_job turns into the enum.
+  std::string kind = "csef";
   std::string model;          ///< a registered model's name (fields::find_model)
   fields::Subject subject;
   std::string task = "default";
@@ -73,8 +76,13 @@ struct CsefArmBake {
   BakedField field;
 };
 
-/// Bakes every arm of a kind-csef job in memory: the analytic CSEF, or the assessor's region
-/// through the distance transform. Errors are one line, prefixed with job.path.
+struct ResolvedJob;  // resolved_job.hpp
+
+/// Bakes every arm of a resolved kind-csef job in memory on its grid: the analytic CSEF, or
+/// the assessor's region through the distance transform. Errors are one line, prefixed with
+/// the job's path (also for a job of kind tsef).
+Result<std::vector<CsefArmBake>> bake_csef_job(const ResolvedJob& job, const BakeOptions& options);
+/// resolve_job(job), then the above: errors of either.
 Result<std::vector<CsefArmBake>> bake_csef_job(const BakeJob& job, const BakeOptions& options);
 
 /// One arm of a kind-tsef job, baked.
@@ -83,8 +91,12 @@ struct TsefArmBake {
   TsefBake bake;
 };
 
-/// Bakes every arm of a kind-tsef job in memory on tsef_grid(def, job.spacing). Errors are
-/// one line, prefixed with job.path.
+/// Bakes every arm of a resolved kind-tsef job in memory on its grid
+/// (tsef_grid(def, spacing)). Errors are one line, prefixed with the job's path (also for a
+/// job of kind csef).
+Result<std::vector<TsefArmBake>> bake_tsef_job(const ResolvedJob& job,
+                                               const TsefBakeOptions& options);
+/// resolve_job(job), then the above: errors of either.
 Result<std::vector<TsefArmBake>> bake_tsef_job(const BakeJob& job, const TsefBakeOptions& options);
 
 }  // namespace csef::baker

@@ -10,6 +10,7 @@
 #include <cstdint>
 
 #include "csef/baker/bake_job.hpp"
+#include "csef/baker/resolved_job.hpp"
 #include "csef/runtime/result.hpp"
 
 namespace csef::metadata {
@@ -26,9 +27,9 @@ struct PeakPlan {
 /// Bytes resident in this process now (/proc/self/statm), 0 when it cannot be read.
 std::uint64_t resident_bytes() noexcept;
 
-/// Plans the peak of write_job(job) (store_gradient from the job). Errors: those of the
-/// job's grid (bad points, a spacing giving too many voxels), one line.
-Result<PeakPlan> plan_peak(const baker::BakeJob& job);
+/// Plans the peak of write_job(job) (store_gradient from the job's definition), from the
+/// resolved grids (resolve_job checked them, so planning cannot fail).
+PeakPlan plan_peak(const baker::ResolvedJob& job);
 
 /// Ok when plan.peak() <= max_memory; else one line "<job.path>: a bake of N nodes needs up
 /// to X at its peak (R resident, B baking, W writing), max_memory allows M".

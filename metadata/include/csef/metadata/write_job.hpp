@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "csef/baker/bake_job.hpp"
+#include "csef/baker/resolved_job.hpp"
 #include "csef/formats/field_file.hpp"
 #include "csef/runtime/result.hpp"
 
@@ -41,6 +42,11 @@ std::string with_suffix(const std::string& path, const std::string& suffix);
 /// old product whole. A target that is a directory, device, FIFO or socket is refused.
 /// Errors are one line (the bake's, prefixed with job.path, or the write's, naming the
 /// target file). Not real-time safe.
+Result<std::vector<WrittenField>> write_job(const baker::ResolvedJob& job,
+                                            const std::string& output,
+                                            const baker::BakeOptions& options);
+/// baker::resolve_job(job), then the above: errors of either (a job that does not resolve is
+/// refused with the resolution's error before its memory is planned).
 Result<std::vector<WrittenField>> write_job(const baker::BakeJob& job, const std::string& output,
                                             const baker::BakeOptions& options);
 
