@@ -161,7 +161,7 @@ fields::TsefDefinition tsef_definition(const CsefInputs& in, const Field* tsef,
 template <int T>
 planner::BakedQStar<T> baked_q_star(const Field& tsef, const fields::TsefDefinition& def) {
   const formats::FieldFile& f = tsef.open().file;
-  const formats::Layer* q = f.find_layer("q_star");
+  const formats::Layer* q = f.find_layer(metadata::kLayerQStar);
   if (f.kind != "tsef" || !q || static_cast<int>(f.axes.size()) != T)
     throw py::value_error("tsef: " + tsef.path + " is not a " + std::to_string(T) +
                           "-D TSEF file with a q_star layer");
@@ -227,8 +227,8 @@ py::dict tsef_astar(const Field& tsef, const py::handle& q0, const py::handle& t
                     double lambda, std::size_t max_expansions, double jump_rad,
                     int swivel_samples) {
   const formats::FieldFile& f = tsef.open().file;
-  const formats::Layer* reach = f.find_layer("reachable");
-  const formats::Layer* qs = f.find_layer("q_star");
+  const formats::Layer* reach = f.find_layer(metadata::kLayerReachable);
+  const formats::Layer* qs = f.find_layer(metadata::kLayerQStar);
   if (f.kind != "tsef" || !reach || !qs)
     throw py::value_error("tsef: " + tsef.path +
                           " is not a TSEF file (kind tsef with layers "

@@ -6,6 +6,7 @@
 #include <ostream>
 #include <sstream>
 
+#include "csef/fields/anthropometry.hpp"
 #include "csef/fields/model_registry.hpp"
 #include "csef/fields/rula_optimum.hpp"
 #include "csef/formats/hdf5_io.hpp"
@@ -50,8 +51,8 @@ struct SubjectFields {
 Result<SubjectFields> subject_solvers(const CocarryingSubject& subject) {
   const baker::BakeJob& job = subject.field;
   SubjectFields sf;
-  // Winter's shoulder width, 0.259 of the height (Winter 2009, fig. 4.1).
-  const double half_width = 0.5 * 0.259 * job.subject.height;
+  // Winter's shoulder width as a fraction of the height (fields/anthropometry.hpp).
+  const double half_width = 0.5 * fields::anthropometry::kShoulderWidth * job.subject.height;
   for (fields::Side side : job.arms) {
     const int i = side == fields::Side::Left ? 0 : 1;
     Result<fields::ArmModel> model = baker::arm_model(job, side);

@@ -38,9 +38,9 @@ std::string show(const formats::AttributeValue& v) {
 
 // Reachable volume, branch-count histogram and branch-switch fraction of a TSEF.
 void print_tsef(std::ostream& out, const formats::FieldFile& f) {
-  const formats::Layer* reach = f.find_layer("reachable");
+  const formats::Layer* reach = f.find_layer(metadata::kLayerReachable);
   const formats::Layer* branches = f.find_layer("branch_count");
-  const formats::Layer* switches = f.find_layer("branch_switch");
+  const formats::Layer* switches = f.find_layer(metadata::kLayerBranchSwitch);
   if (!reach || !branches) return;
   double cell = 1.0;
   for (const auto& a : f.axes) cell *= a.axis.spacing();

@@ -152,8 +152,7 @@ int run_slice(const Args& args, std::ostream& out, std::ostream& err) {
   }
   const std::string csv_name =
       keep_csv ? csv_target : p.vm["png"].as<std::string>() + " (the CSV it is drawn from)";
-  // Streamed (4096^2 pixels are a GB of text), to the staged or scratch path only.
-  std::ofstream csv(csv_path, std::ios::binary);
+  std::ofstream csv(csv_path, std::ios::binary);  // staged or scratch: never the target itself
   if (!csv) return err << "csef slice: " << csv_name << ": cannot write\n", kExitBadInput;
   csv << file->axes[ax].name << "," << file->axes[ay].name << ",value,g_" << file->axes[ax].name
       << ",g_" << file->axes[ay].name << ",status\n";
