@@ -9,8 +9,8 @@
 #include "csef/fields/anthropometry.hpp"
 #include "csef/fields/model_registry.hpp"
 #include "csef/fields/rula_optimum.hpp"
-#include "csef/formats/hdf5_io.hpp"
-#include "csef/metadata/job_files.hpp"
+#include "csef/baker/bake_job.hpp"
+#include "csef/baker/baked_grid.hpp"
 #include "csef/study/number_text.hpp"
 #include "csef/study/path_output.hpp"
 #include "csef/study/simulation.hpp"
@@ -85,10 +85,11 @@ Result<void> bake_fields(const CocarryingSubject& subject, int grid_points, Subj
   if (grid_points > 0) job.points.assign(4, grid_points);
   baker::BakeOptions bo;
   bo.quiet = true;
-  Result<std::vector<metadata::BakeProduct>> baked = metadata::csef_job_files(job, "", bo);
+  // Baked in memory straight to the runtime grids (no file image in between).
+  Result<std::vector<baker::CsefArmBake>> baked = baker::bake_csef_job(job, bo);
   if (!baked) return make_error(subject.field.path + ": " + baked.error());
-  for (const metadata::BakeProduct& p : *baked) {
-    Result<runtime::AnyGrid> any = formats::to_runtime_grid(p.file);
+  for (const baker::CsefArmBake& p : *baked) {
+    Result<runtime::AnyGrid> any = baker::to_runtime_grid(p.field);
     if (!any) return make_error(subject.field.path + ": " + any.error());
     if (!any->as<4>()) return make_error(subject.field.path + ": the CSEF grid is not 4-D");
     sf.grid[p.side == fields::Side::Left ? 0 : 1] = std::move(*any);

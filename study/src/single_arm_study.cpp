@@ -7,9 +7,8 @@
 #include <sstream>
 
 #include "csef/baker/bake_job.hpp"
+#include "csef/baker/baked_grid.hpp"
 #include "csef/fields/model_registry.hpp"
-#include "csef/formats/hdf5_io.hpp"
-#include "csef/metadata/job_files.hpp"
 #include "csef/sim/trial.hpp"
 #include "csef/study/number_text.hpp"
 #include "csef/study/path_output.hpp"
@@ -40,9 +39,10 @@ Result<SubjectSetup> setup_subject(const SimConfig& c, const SimSubject& subject
   if (c.grid_points > 0) job.points.assign(dof, c.grid_points);
   baker::BakeOptions bo;
   bo.quiet = true;
-  Result<std::vector<metadata::BakeProduct>> baked = metadata::csef_job_files(job, "", bo);
+  // Baked in memory straight to the runtime grid (no file image in between).
+  Result<std::vector<baker::CsefArmBake>> baked = baker::bake_csef_job(job, bo);
   if (!baked) return make_error(subject.field.path + ": " + baked.error());
-  Result<runtime::AnyGrid> any = formats::to_runtime_grid(baked->front().file);
+  Result<runtime::AnyGrid> any = baker::to_runtime_grid(baked->front().field);
   if (!any) return make_error(subject.field.path + ": " + any.error());
   SubjectSetup s;
   s.any = std::move(*any);
