@@ -12,6 +12,7 @@
 
 #include "bindings.hpp"
 #include "convert.hpp"
+#include "csef/metadata/attribute_names.hpp"
 #include "csef/metadata/attributes.hpp"
 #include "csef/metadata/csef_file.hpp"
 #include "csef/metadata/tsef_file.hpp"

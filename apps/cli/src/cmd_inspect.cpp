@@ -10,6 +10,7 @@
 #include "csef/baker/bake_csef.hpp"
 #include "csef/formats/hdf5_io.hpp"
 #include "csef/formats/octomap_io.hpp"
+#include "csef/metadata/attribute_names.hpp"
 
 namespace csef::cli {
 namespace po = boost::program_options;
