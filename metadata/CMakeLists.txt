@@ -4,5 +4,5 @@
 csef_add_library(metadata
   SOURCES src/attributes.cpp src/csef_file.cpp src/tsef_file.cpp src/job_files.cpp
           src/write_job.cpp src/file_check.cpp src/value_bounds.cpp src/product_files.cpp
-          src/peak_memory.cpp src/field_summary.cpp
+          src/peak_memory.cpp src/field_summary.cpp src/field_slice.cpp
   PUBLIC csef_formats csef_baker csef_fields csef_runtime)

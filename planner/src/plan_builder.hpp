@@ -8,6 +8,7 @@
 #include <string>
 
 #include "csef/fields/kinematic_model.hpp"
+#include "csef/fields/model_limits.hpp"
 #include "csef/planner/arm.hpp"
 #include "csef/planner/plan.hpp"
 #include "csef/runtime/grid.hpp"
@@ -100,24 +101,10 @@ Result<void> check_field(const runtime::Grid<D>& field) {
 
 std::string format_vector(const fields::JointVector& v);
 
-/// Succeeds when lo <= q <= hi (Omega_0, rad); else fails with one line naming the first
-/// joint outside its limits, e.g. "start posture q0: joint 2 (q2) = 3.5 rad is outside its
-/// limits [-3.1, 3.1] rad". The offline planners reject such a start rather than clamp it: a
-/// plan that silently started elsewhere would not begin where the human is.
+/// The planners' start check (fields::check_within_limits on the model's limits).
 template <fields::KinematicModel M>
 Result<void> check_limits(const M& arm, const typename M::Joints& q, const char* what) {
-  const fields::ModelInfo& info = arm.info();
-  for (int j = 0; j < M::kDof; ++j) {
-    if (q[j] >= info.lower[j] && q[j] <= info.upper[j]) continue;
-    std::ostringstream s;
-    s << what << ": joint " << j + 1;
-    if (static_cast<std::size_t>(j) < info.joint_names.size())
-      s << " (" << info.joint_names[j] << ')';
-    s << " = " << q[j] << " rad is outside its limits [" << info.lower[j] << ", " << info.upper[j]
-      << "] rad";
-    return make_error(s.str());
-  }
-  return {};
+  return fields::check_within_limits(arm.info(), q, what);
 }
 
 }  // namespace csef::planner::detail

@@ -13,7 +13,7 @@
 #include "cli_harness.hpp"
 #include "csef/baker/distance_transform.hpp"
 #include "csef/baker/grid_spec.hpp"
-#include "csef/cli/bake_config.hpp"
+#include "csef/config/bake_config.hpp"
 #include "csef/fields/rula_surrogate.hpp"
 #include "csef/formats/hdf5_io.hpp"
 #include "csef/metadata/attribute_names.hpp"
@@ -238,11 +238,11 @@ TEST_CASE("assessor configs: every bad input names the file, key and value") {
       "[field]\nmodel = upper_limb4\n[task]\nregion = assessor\ntau = 2.5\n[grid]\npoints = 5\n";
   auto error_of = [&](const std::string& text) {
     const std::string path = write_text(dir / "c.ini", text);
-    auto c = cli::load_bake_config(path);
+    auto c = config::load_bake_config(path);
     REQUIRE(!c.ok());
     return c.error().substr(path.size() + 2);
   };
-  REQUIRE(cli::load_bake_config(write_text(dir / "ok.ini", base)).ok());
+  REQUIRE(config::load_bake_config(write_text(dir / "ok.ini", base)).ok());
   std::string bad = base;
   bad.replace(bad.find("tau = 2.5"), 9, "tau = 3");
   CHECK(error_of(bad).find("task.tau = '3': must not be a whole number") == 0);
@@ -307,6 +307,12 @@ TEST_CASE("csef score: worked postures and bad input") {
   REQUIRE(r.code == 0);
   CHECK(r.out.find("L1 0.36 m, L2 0.37 m") != std::string::npos);
   CHECK(r.out.find("wrist/arm 3") != std::string::npos);  // A 1 + muscle use 1 + force 1
+  // A posture outside the joint limits has no grade: one line naming the joint, exit 2.
+  r = csef_run({"score", "--q", "0,100,0,0"});
+  CHECK(r.code == 2);
+  CHECK(r.out.empty());
+  CHECK(r.err.rfind("csef score: --q: joint 2 (q2) = 100 rad is outside its limits [", 0) == 0);
+  CHECK(line_count(r.err) == 1);
   for (const auto& args : std::vector<std::vector<std::string>>{
            {"score"},
            {"score", "--q", "1,2,3"},

@@ -6,7 +6,7 @@
 #include <string>
 
 #include "cli_harness.hpp"
-#include "csef/cli/bake_config.hpp"
+#include "csef/config/bake_config.hpp"
 #include "csef/config/text_file.hpp"
 #include "csef/fields/model_registry.hpp"
 
@@ -22,21 +22,21 @@ const std::string kGood =
 std::string config_error(const std::string& text) {
   const auto dir = scratch_dir("config");
   const std::string path = write_text(dir / "c.ini", text);
-  auto c = cli::load_bake_config(path);
+  auto c = config::load_bake_config(path);
   REQUIRE(!c.ok());
   return c.error().substr(path.size() + 2);  // strip "<path>: "
 }
 }  // namespace
 
 TEST_CASE("config: the shipped configs load with the paper's parameters") {
-  auto c2 = cli::load_bake_config(test::source_path("configs/paper_2dof.ini"));
+  auto c2 = config::load_bake_config(test::source_path("configs/paper_2dof.ini"));
   REQUIRE(c2.ok());
   CHECK(c2->model == "planar2");
   CHECK(c2->csef.region.epsilon == 0.5);
   CHECK(c2->csef.region.center[0] == std::numbers::pi / 4);
   CHECK(c2->points == std::vector<int>{181, 181});
   CHECK(c2->text.find("[task]") != std::string::npos);
-  auto c4 = cli::load_bake_config(test::source_path("configs/upper_limb_4dof.ini"));
+  auto c4 = config::load_bake_config(test::source_path("configs/upper_limb_4dof.ini"));
   REQUIRE(c4.ok());
   CHECK(c4->csef.weights[3] == 2.0);
   CHECK(c4->points.size() == 4);
@@ -44,7 +44,7 @@ TEST_CASE("config: the shipped configs load with the paper's parameters") {
 
 TEST_CASE("config: a good minimal config, one count applies to every axis") {
   const auto dir = scratch_dir("config-good");
-  auto c = cli::load_bake_config(write_text(dir / "c.ini", kGood));
+  auto c = config::load_bake_config(write_text(dir / "c.ini", kGood));
   REQUIRE(c.ok());
   CHECK(c->points == std::vector<int>{11, 11});
 }
@@ -88,7 +88,7 @@ TEST_CASE("config: every bad input names the key and the value") {
 }
 
 TEST_CASE("config: a missing file is one line") {
-  auto c = cli::load_bake_config("/nonexistent/dir/c.ini");
+  auto c = config::load_bake_config("/nonexistent/dir/c.ini");
   CHECK(c.error() == "/nonexistent/dir/c.ini: no such file");
 }
 

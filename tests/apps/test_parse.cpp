@@ -3,9 +3,9 @@
 #include <cmath>
 #include <numbers>
 
-#include "csef/cli/parse.hpp"
+#include "csef/config/parse.hpp"
 
-using namespace csef::cli;
+using namespace csef::config;
 
 TEST_CASE("parse_real: decimals and multiples of pi") {
   CHECK(parse_real("0.5").value() == 0.5);

@@ -6,7 +6,7 @@
 #include <numbers>
 
 #include "cli_harness.hpp"
-#include "csef/cli/bake_config.hpp"
+#include "csef/config/bake_config.hpp"
 #include "csef/study/experiment_config.hpp"
 #ifdef CSEF_HAVE_SIM
 #include "csef/study/cocarrying_config.hpp"
@@ -141,7 +141,7 @@ TEST_CASE("tsef configs: bad keys name the file, key and value") {
   const auto dir = scratch_dir("tsef-config");
   auto error_of = [&](const std::string& text) {
     const std::string path = write_text(dir / "c.ini", text);
-    auto c = cli::load_bake_config(path);
+    auto c = config::load_bake_config(path);
     REQUIRE(!c.ok());
     return c.error().substr(path.size() + 2);
   };
@@ -180,7 +180,7 @@ TEST_CASE("every config in configs/ loads") {
     if (entry.path().extension() != ".ini") continue;
     // A bake config, an experiment config (csef plan/experiment) naming two bake configs, or
     // a simulation config (csef simulate).
-    auto c = cli::load_bake_config(entry.path().string());
+    auto c = config::load_bake_config(entry.path().string());
     auto e = study::load_experiment_config(entry.path().string());
     bool loads = c.ok() || e.ok();
     std::string why = c.error() + " / " + e.error();

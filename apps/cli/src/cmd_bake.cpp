@@ -6,8 +6,6 @@
 
 #include "command_line.hpp"
 #include "csef/baker/bake_csef.hpp"
-#include "csef/cli/bake_config.hpp"
-#include "csef/cli/parse.hpp"
 #include "csef/formats/input_file.hpp"
 #include "csef/metadata/write_job.hpp"
 

@@ -3,7 +3,6 @@
 #include <ostream>
 
 #include "command_line.hpp"
-#include "csef/cli/parse.hpp"
 #include "csef/formats/input_file.hpp"
 #include "csef/study/experiment_config.hpp"
 #include "csef/study/path_output.hpp"

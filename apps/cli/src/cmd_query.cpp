@@ -5,7 +5,6 @@
 #include <ostream>
 
 #include "command_line.hpp"
-#include "csef/cli/parse.hpp"
 #include "csef/formats/hdf5_io.hpp"
 #include "csef/formats/input_file.hpp"
 

@@ -4,8 +4,7 @@
 #include <ostream>
 
 #include "command_line.hpp"
-#include "csef/cli/bake_config.hpp"
-#include "csef/cli/parse.hpp"
+#include "csef/fields/model_limits.hpp"
 #include "csef/fields/rula_score.hpp"
 #include "csef/fields/rula_surrogate.hpp"
 
@@ -24,14 +23,10 @@ void print_score(const fields::UpperLimb4& arm, const fields::UpperLimb4::Joints
                  fields::Side side, const fields::RulaScore& s, const fields::RulaSurrogate& g,
                  std::ostream& out) {
   const auto& a = s.angles;
-  bool inside = true;
-  for (int i = 0; i < 4; ++i)
-    inside = inside && joints[i] >= arm.info().lower[i] && joints[i] <= arm.info().upper[i];
   out << std::setprecision(6);
   out << "posture   q = (" << joints[0] << ", " << joints[1] << ", " << joints[2] << ", "
       << joints[3] << ") rad, " << (side == fields::Side::Right ? "right" : "left") << " arm, L1 "
-      << arm.segments().upper_arm << " m, L2 " << arm.segments().forearm << " m"
-      << (inside ? "" : " (OUTSIDE the joint limits)") << "\n";
+      << arm.segments().upper_arm << " m, L2 " << arm.segments().forearm << " m\n";
   out << "angles    upper arm elevation " << a.elevation_deg << " deg, extension "
       << a.extension_deg << " deg, abduction " << a.abduction_deg << " deg; elbow flexion "
       << a.elbow_flexion_deg << " deg; hand lateral offset " << a.hand_lateral_m << " m\n";
@@ -106,6 +101,9 @@ int run_score(const Args& args, std::ostream& out, std::ostream& err) {
   if (!limb) return err << "csef score: RULA scores the upper_limb4 model only\n", kExitBadInput;
   const fields::UpperLimb4& arm = *limb;
   const fields::UpperLimb4::Joints joints(q->data());
+  // RULA's tables grade any angle; a posture the subject cannot take has no grade to report.
+  if (Result<void> in = fields::check_within_limits(arm.info(), joints, "--q"); !in)
+    return err << "csef score: " << in.error() << "\n", kExitBadInput;
   Result<fields::RulaScore> s = fields::rula_score(arm, joints, options);
   Result<fields::RulaSurrogate> g = fields::rula_surrogate(arm, joints, options);
   if (!s) return err << "csef score: " << s.error() << "\n", kExitBadInput;

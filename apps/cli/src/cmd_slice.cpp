@@ -8,12 +8,10 @@
 
 #include "command_line.hpp"
 #include "csef/study/figure_script.hpp"
-#include "csef/cli/parse.hpp"
 #include "csef/study/path_output.hpp"
 #include "csef/formats/hdf5_io.hpp"
 #include "csef/formats/input_file.hpp"
-#include "csef/metadata/attribute_names.hpp"
-#include "csef/metadata/attributes.hpp"
+#include "csef/metadata/field_slice.hpp"
 
 namespace csef::cli {
 namespace po = boost::program_options;
@@ -21,72 +19,33 @@ using study::run_figure_script;
 
 namespace {
 
-// Task-space fields hold a penalty where unreachable: anything above the largest reachable
-// value is (interpolated with) the penalty, drawn grey and kept out of the range. Infinity
-// for a field without a reachable layer.
-double unreachable_cut(const formats::FieldFile& file) {
-  const formats::Layer* reach = file.find_layer(metadata::kLayerReachable);
-  if (!reach) return INFINITY;
-  double top = 0.0;
-  for (std::size_t i = 0; i < reach->data.size(); ++i)
-    if (reach->data[i] != 0.0f) top = std::max(top, static_cast<double>(file.value.data[i]));
-  return top * (1.0 + 1e-6);
-}
-
-// The n x n slice over axes ax, ay through `q`, looked up with the runtime and streamed as
-// CSV rows (4096^2 pixels are a GB of text); the range of the values at or below `cut`.
-std::pair<double, double> sample_slice(const runtime::AnyGrid& grid, int ax, int ay, int n,
-                                       std::vector<double> q, double cut, std::ostream& csv) {
-  const runtime::Axis& X = grid.axes()[ax];
-  const runtime::Axis& Y = grid.axes()[ay];
-  std::vector<double> g(q.size());
-  double lo = INFINITY, hi = -INFINITY;
-  for (int row = 0; row < n; ++row) {
-    for (int col = 0; col < n; ++col) {
-      q[ax] = X.min + (X.max - X.min) * (col + 0.5) / n;
-      q[ay] = Y.max - (Y.max - Y.min) * (row + 0.5) / n;  // image rows run top-down
-      double v = 0;
-      const runtime::Status s = grid.sample(q.data(), &v, g.data());
-      if (v <= cut) {
-        lo = std::min(lo, v);
-        hi = std::max(hi, v);
-      }
-      csv << q[ax] << "," << q[ay] << "," << v << "," << g[ax] << "," << g[ay] << ","
-          << runtime::to_string(s) << "\n";
-    }
-  }
-  return {lo, hi};
-}
-
 // The point the slice passes through: --at, else the file's q_opt, else the grid's centre.
 Result<std::vector<double>> slice_point(const formats::FieldFile& file,
-                                        const runtime::AnyGrid& grid, const po::variables_map& vm) {
-  const int d = grid.dim();
-  std::vector<double> at(static_cast<std::size_t>(d));
-  for (int i = 0; i < d; ++i) at[i] = 0.5 * (grid.axes()[i].min + grid.axes()[i].max);
-  if (Result<std::vector<double>> q = metadata::numbers_attribute(file, metadata::kQOpt);
-      q && static_cast<int>(q->size()) == d)
-    at = *q;
-  if (vm.count("at")) {
-    Result<std::vector<double>> q = parse_real_list(vm["at"].as<std::string>());
-    if (!q || static_cast<int>(q->size()) != d)
-      return make_error("--at '" + vm["at"].as<std::string>() + "': need " + std::to_string(d) +
-                        " numbers");
-    at = *q;
-  }
-  return at;
+                                        const po::variables_map& vm) {
+  if (!vm.count("at")) return metadata::default_slice_point(file);
+  const std::string text = vm["at"].as<std::string>();
+  Result<std::vector<double>> q = parse_real_list(text);
+  if (!q || q->size() != file.axes.size())
+    return make_error("--at '" + text + "': need " + std::to_string(file.axes.size()) +
+                      " numbers");
+  return q;
 }
 
 // tools/plot_slice.py on the slice's CSV into the (staged) PNG.
-Result<void> draw_slice(const std::string& path, const formats::FieldFile& file, int ax, int ay,
-                        double cut, const std::string& csv_path, const std::string& png_path) {
+Result<void> draw_slice(const std::string& path, const formats::FieldFile& file,
+                        const metadata::SliceRequest& r, double cut, const std::string& csv_path,
+                        const std::string& png_path) {
   std::ostringstream range;
   range.precision(17);
   range << (std::isfinite(cut) ? cut : -1.0);
-  const std::string title = path + ": " + file.value.long_name;
+  const std::string fixed = metadata::fixed_coordinates(file, r);
+  const std::string title =
+      path + ": " + file.value.long_name + (fixed.empty() ? "" : " at " + fixed);
+  const formats::AxisInfo& X = file.axes[r.ax];
+  const formats::AxisInfo& Y = file.axes[r.ay];
   return run_figure_script(
-      "plot_slice.py", {csv_path, png_path, file.axes[ax].name + " (" + file.axes[ax].units + ")",
-                        file.axes[ay].name + " (" + file.axes[ay].units + ")",
+      "plot_slice.py", {csv_path, png_path, X.name + " (" + X.units + ")",
+                        Y.name + " (" + Y.units + ")",
                         "value (" + file.value.units + ")", range.str(), title});
 }
 
@@ -113,7 +72,7 @@ int run_slice(const Args& args, std::ostream& out, std::ostream& err) {
       "the point the slice passes through (default: q_opt, or the grid centre)")(
       "png", po::value<std::string>(),
       "write the slice as a PNG image (tools/plot_slice.py: python3, matplotlib)")(
-      "csv", po::value<std::string>(), "write the slice as CSV (x,y,value,gx,gy,status)")(
+      "csv", po::value<std::string>(), "write the slice as CSV (x,y,value,gx,gy,status, then the fixed coordinates)")(
       "pixels", po::value<std::string>()->default_value("400"), "image width and height");
   po::positional_options_description pos;
   pos.add("file", 1);
@@ -131,20 +90,20 @@ int run_slice(const Args& args, std::ostream& out, std::ostream& err) {
   if (!file) return err << "csef slice: " << file.error() << "\n", kExitBadInput;
   Result<runtime::AnyGrid> grid = formats::to_runtime_grid(file.value());
   if (!grid) return err << "csef slice: " << path << ": " << grid.error() << "\n", kExitBadInput;
-  const int d = grid->dim();
-
+  const int d = static_cast<int>(file->axes.size());
+  if (d < 2)
+    return err << "csef slice: " << path << ": a 1-D field has no 2-D slice\n", kExitBadInput;
   Result<std::vector<int>> axes = parse_integer_list(p.vm["axes"].as<std::string>(), 1, d);
   if (!axes || axes->size() != 2 || (*axes)[0] == (*axes)[1])
     return err << "csef slice: --axes '" << p.vm["axes"].as<std::string>()
                << "': need two different axes in 1.." << d << "\n",
            kExitBadInput;
-  if (d < 2)
-    return err << "csef slice: " << path << ": a 1-D field has no 2-D slice\n", kExitBadInput;
-  Result<std::vector<double>> at = slice_point(*file, *grid, p.vm);
+  Result<std::vector<double>> at = slice_point(*file, p.vm);
   if (!at) return err << "csef slice: " << at.error() << "\n", kExitBadInput;
-
-  const int ax = (*axes)[0] - 1, ay = (*axes)[1] - 1;
-  const int n = static_cast<int>(pixels.value());
+  const metadata::SliceRequest request{(*axes)[0] - 1, (*axes)[1] - 1,
+                                       static_cast<int>(pixels.value()), *at};
+  if (Result<void> ok = metadata::check_slice(*file, request); !ok)
+    return err << "csef slice: " << path << ": " << ok.error() << "\n", kExitBadInput;
   // Every output staged and renamed into place together (path_output.hpp). The PNG is drawn
   // from the CSV: without --csv that is a scratch file beside the PNG, removed at the end.
   metadata::ProductFiles files;
@@ -167,20 +126,19 @@ int run_slice(const Args& args, std::ostream& out, std::ostream& err) {
       keep_csv ? csv_target : p.vm["png"].as<std::string>() + " (the CSV it is drawn from)";
   std::ofstream csv(csv_path, std::ios::binary);  // staged or scratch: never the target itself
   if (!csv) return err << "csef slice: " << csv_name << ": cannot write\n", kExitBadInput;
-  csv << file->axes[ax].name << "," << file->axes[ay].name << ",value,g_" << file->axes[ax].name
-      << ",g_" << file->axes[ay].name << ",status\n";
-  const double cut = unreachable_cut(*file);
-  const auto [lo, hi] = sample_slice(*grid, ax, ay, n, *at, cut, csv);
+  const metadata::SliceRange range = metadata::write_slice_csv(*file, *grid, request, csv);
   csv.close();
   if (!csv) return err << "csef slice: " << csv_name << ": write failed\n", kExitBadInput;
   if (p.vm.count("png")) {
-    if (Result<void> fig = draw_slice(path, *file, ax, ay, cut, csv_path, png_path); !fig)
+    if (Result<void> fig = draw_slice(path, *file, request, range.cut, csv_path, png_path); !fig)
       return err << "csef slice: " << files.in_target_terms(fig.error()) << "\n", kExitBadInput;
   }
   if (Result<void> c = files.commit(); !c)
     return err << "csef slice: " << c.error() << "\n", kExitBadInput;
-  out << "slice of " << path << " over " << file->axes[ax].name << " x " << file->axes[ay].name
-      << ": value " << lo << " .. " << hi << " " << file->value.units
+  const std::string fixed = metadata::fixed_coordinates(*file, request);
+  out << "slice of " << path << " over " << file->axes[request.ax].name << " x "
+      << file->axes[request.ay].name << (fixed.empty() ? "" : " at " + fixed) << ": value "
+      << range.lo << " .. " << range.hi << " " << file->value.units
       << " (white: Omega, grey: unreachable, dark lines every 0.25)\n";
   return kExitOk;
 }

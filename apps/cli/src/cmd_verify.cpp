@@ -6,7 +6,6 @@
 
 #include "command_line.hpp"
 #include "csef/baker/grid_spec.hpp"
-#include "csef/cli/parse.hpp"
 #include "csef/formats/field_file.hpp"
 #include "csef/verify/verify_file.hpp"
 

@@ -8,10 +8,25 @@
 #include <boost/program_options.hpp>
 
 #include "csef/cli/commands.hpp"
+#include "csef/config/bake_config.hpp"
+#include "csef/config/parse.hpp"
 #include "csef/formats/field_file.hpp"
 #include "csef/runtime/result.hpp"
 
 namespace csef::cli {
+
+// The configs' strict number parsing and the bake config reader (csef::config), under the
+// names the subcommands use.
+using BakeConfig = baker::BakeJob;
+using config::load_bake_config;
+using config::parse_bool;
+using config::parse_bytes;
+using config::parse_coordinate_list;
+using config::parse_integer;
+using config::parse_integer_list;
+using config::parse_real;
+using config::parse_real_list;
+using config::trim;
 
 struct ParsedCommand {
   boost::program_options::variables_map vm;

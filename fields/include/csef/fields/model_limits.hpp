@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cmath>
+#include <sstream>
 #include <string>
 
 #include "csef/fields/model_info.hpp"
@@ -35,6 +36,26 @@ inline Result<void> validate_limits(const ModelInfo& info) {
         !(info.lower[i] < info.upper[i]))
       return make_error(info.name + ": q" + std::to_string(i + 1) +
                         " limits must be finite with lower < upper");
+  return {};
+}
+
+/// Succeeds when lower <= q <= upper on every joint (Omega_0, rad); else fails with one line
+/// naming the first joint outside its limits, e.g. "start posture q0: joint 2 (q2) = 3.5 rad is
+/// outside its limits [-3.1, 3.1] rad". `q` is indexable with info.dof entries. The planners
+/// reject such a start rather than clamp it (a plan that silently started elsewhere would not
+/// begin where the human is), and `csef score` refuses to grade such a posture.
+template <class Joints>
+Result<void> check_within_limits(const ModelInfo& info, const Joints& q, const char* what) {
+  for (int j = 0; j < info.dof; ++j) {
+    if (q[j] >= info.lower[j] && q[j] <= info.upper[j]) continue;
+    std::ostringstream s;
+    s << what << ": joint " << j + 1;
+    if (static_cast<std::size_t>(j) < info.joint_names.size())
+      s << " (" << info.joint_names[j] << ')';
+    s << " = " << q[j] << " rad is outside its limits [" << info.lower[j] << ", " << info.upper[j]
+      << "] rad";
+    return make_error(s.str());
+  }
   return {};
 }
 
