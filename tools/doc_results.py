@@ -12,6 +12,7 @@ Kinds of block:
     simulate CONFIG summary      the per-subject mean +- sd table of summary.md (and, for
                                  co-carrying, its sentence on the grasp distance)
     simulate CONFIG activation   the per-subject muscle activation table of summary.md
+    simulate CONFIG course       the per-subject score time-course table of summary.md
     simulate CONFIG table2       co-carrying: ours beside the paper's Table II, and reductions
     table1 CONFIG table          Table I (named cases; the timing row left out)
     table1 CONFIG random         the random cases' success rates (the timing column left out)
@@ -102,6 +103,10 @@ def block_text(runs, spec):
             return "\n".join(t[-1]) + "\n"
         if part == "activation":
             found = [x for x in t if "anterior deltoid" in x[0]]
+            if found:
+                return "\n".join(found[0]) + "\n"
+        if part == "course":
+            found = [x for x in t if "half time (s)" in x[0]]
             if found:
                 return "\n".join(found[0]) + "\n"
     else:

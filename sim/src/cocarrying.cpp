@@ -134,17 +134,24 @@ Result<CocarryingResult> run_cocarrying_trial(const runtime::Grid<4>& left_field
           std::abs((Eigen::Vector3d(plans[1].hand[k]) - Eigen::Vector3d(plans[0].hand[k])).norm() -
                    r.d_task));
   }
-  double plan_duration = 0.0;
+  // Both arms' plans timed by the design's rule with one factor, so they stay in step.
+  std::vector<HandPath> paths(2);
   for (int i = 0; i < 2; ++i) {
     TrialResult& tr = r.arm[static_cast<std::size_t>(i)];
     const planner::Plan& plan = plans[static_cast<std::size_t>(i)];
     for (std::size_t k = 0; k < plan.size(); ++k) {
       tr.plan.push_back(plan.q[k].head<4>());
       tr.plan_time.push_back(plan.time.size() == plan.size() ? plan.time[k] : 0.0);
+      paths[static_cast<std::size_t>(i)].hand.push_back(p0[i] + arms[i]->fk(tr.plan.back()));
     }
+    paths[static_cast<std::size_t>(i)].time = &tr.plan_time;
     tr.summary.plan_status = planner::to_string(plan.status);
-    tr.summary.plan_duration = tr.plan_time.back();
-    plan_duration = std::max(plan_duration, tr.plan_time.back());
+  }
+  const PlanTiming timing = plan_timing(paths, spec.design);
+  const double plan_duration = timing.duration;
+  for (TrialResult& tr : r.arm) {
+    for (double& t : tr.plan_time) t *= timing.scale;
+    tr.summary.plan_duration = plan_duration;
   }
 
   // 2. The world: the subject's arms, the object, the two Pandas at their grasps.
@@ -205,6 +212,21 @@ Result<CocarryingResult> run_cocarrying_trial(const runtime::Grid<4>& left_field
   Vector7 tau_prev[2] = {Vector7::Zero(), Vector7::Zero()};
   double score_time[2] = {0.0, 0.0};
   Vector4 sq_err[2] = {Vector4::Zero(), Vector4::Zero()};
+  const fields::RulaOptions& rula_inputs = spec.design.rula;
+  const auto score_of = [&](int i, const Vector4& q) {
+    const auto v = fields::rula_surrogate(*arms[i], q, rula_inputs);
+    return v ? v->value : NAN;
+  };
+  // Each arm's course from its start posture's score to that of the ergonomic posture at its
+  // hand target (the TSEF's q*, what the CSEF planner aims for): one reference for both
+  // methods, whose plans end at the same hands in different postures.
+  std::vector<ScoreCourse> course;
+  for (int i = 0; i < 2; ++i) {
+    const fields::TsefSample star = (i == 0 ? left_ik : right_ik).solve(targets[i]);
+    course.emplace_back(score_of(i, q0[i]), star.status == fields::TsefStatus::Ok
+                                                ? score_of(i, star.q_star.head<4>())
+                                                : NAN);
+  }
   for (auto& a : r.arm) a.summary.ok = true;
   bool finite = true;
   for (std::size_t k = 0; k < ticks && finite; ++k) {
@@ -232,8 +254,8 @@ Result<CocarryingResult> run_cocarrying_trial(const runtime::Grid<4>& left_field
       TrialLog& log = tr.log;
       const PlantState& ps = plant->state(i);
       const Vector4 qh = ps.q_human;
-      auto sur = fields::rula_surrogate(*arms[i], qh);
-      auto rula = fields::rula_score(*arms[i], qh);
+      auto sur = fields::rula_surrogate(*arms[i], qh, rula_inputs);
+      auto rula = fields::rula_score(*arms[i], qh, rula_inputs);
       const double f_e = fields_[i]->sample(qh).value;
       log.time.push_back(t);
       log.q.push_back(ps.q);
@@ -248,9 +270,10 @@ Result<CocarryingResult> run_cocarrying_trial(const runtime::Grid<4>& left_field
       log.rula.push_back(rula ? rula->score_c : NAN);
       log.f_e.push_back(f_e);
       log.force.push_back(plant->grasp_force(i));
-      // The measures over the motion, plan time in [0, T] of the longer plan.
-      if (t_plan >= 0.0 && t_plan <= plan_duration) {
+      // The measures over the scored window: the onset through the motion and the hold.
+      if (t_plan >= 0.0) {
         score_time[i] += dt;
+        course[static_cast<std::size_t>(i)].add(t_plan, dt, log.surrogate.back());
         s.mean_surrogate += dt * log.surrogate.back();
         s.mean_rula += dt * log.rula.back();
         s.mean_f_e += dt * f_e;
@@ -273,14 +296,14 @@ Result<CocarryingResult> run_cocarrying_trial(const runtime::Grid<4>& left_field
 
     TickReport rep[2];
     plant->tick(out[0].tau, out[1].tau, rep[0], rep[1]);
-    const bool in_motion = t_plan >= 0.0 && t_plan <= plan_duration;
+    const bool in_window = t_plan >= 0.0;
     for (int i = 0; i < 2; ++i) {
       TrialResult& tr = r.arm[static_cast<std::size_t>(i)];
       tr.summary.effort += rep[i].effort;
       // The muscles of the tick: its last substep's torque at the posture it ends in.
       tr.log.activation.push_back(muscles[static_cast<std::size_t>(i)]
                                       .tick(plant->state(i).q_human, rep[i].tau_human, dt,
-                                            in_motion)
+                                            in_window)
                                       .activation);
     }
     finite = rep[0].finite;
@@ -291,6 +314,8 @@ Result<CocarryingResult> run_cocarrying_trial(const runtime::Grid<4>& left_field
     TrialSummary& s = r.arm[static_cast<std::size_t>(i)].summary;
     s.ok = finite;
     s.activation = muscles[static_cast<std::size_t>(i)].summary();
+    s.score_area = course[static_cast<std::size_t>(i)].area();
+    s.half_time = course[static_cast<std::size_t>(i)].half_time();
     if (score_time[i] > 0.0) {
       s.mean_surrogate /= score_time[i];
       s.mean_rula /= score_time[i];

@@ -17,7 +17,7 @@
 namespace csef::sim {
 
 Result<Vector4> ergonomic_posture(const runtime::Grid<4>& field, const fields::UpperLimb4& arm,
-                                  const Eigen::Vector3d& hand) {
+                                  const Eigen::Vector3d& hand, const fields::RulaOptions& rula) {
   const fields::SwivelFamily family(arm, hand);
   if (!family.reachable()) return make_error("ergonomic posture: the hand target is out of reach");
   // Least f_e first; inside Omega (f_e = 0 on a whole set of postures) the lower RULA
@@ -32,7 +32,7 @@ Result<Vector4> ergonomic_posture(const runtime::Grid<4>& field, const fields::U
       if ((q.array() < lo.array()).any() || (q.array() > hi.array()).any()) continue;
       const double v = field.sample(q).value;
       if (v > best + 1e-9) continue;
-      const auto sur = fields::rula_surrogate(arm, q);
+      const auto sur = fields::rula_surrogate(arm, q, rula);
       const double score = sur ? sur->value : INFINITY;
       if (v < best - 1e-9 || score < best_score) {
         best = std::min(best, v);
@@ -117,6 +117,12 @@ Result<TrialResult> execute(TrialResult r, const TrialSpec& spec, Method method,
   log.activation.reserve(ticks);
   std::size_t cursor = 0;
   Vector7 tau_prev = Vector7::Zero();
+  const fields::RulaOptions& rula_inputs = spec.design.rula;
+  const auto score_of = [&](const Vector4& q) {
+    const auto v = fields::rula_surrogate(arm, q, rula_inputs);
+    return v ? v->value : NAN;
+  };
+  ScoreCourse course(score_of(spec.q_start), score_of(spec.q_target));
   double score_time = 0.0;
   Vector4 sq_err = Vector4::Zero();
   s.ok = true;
@@ -153,8 +159,8 @@ Result<TrialResult> execute(TrialResult r, const TrialSpec& spec, Method method,
       out = ctrl->update(state);
     }
 
-    auto sur = fields::rula_surrogate(arm, qh);
-    auto rula = fields::rula_score(arm, qh);
+    auto sur = fields::rula_surrogate(arm, qh, rula_inputs);
+    auto rula = fields::rula_score(arm, qh, rula_inputs);
     const double f_e = f_e_at(qh);
     log.time.push_back(t);
     log.q.push_back(ps.q);
@@ -170,10 +176,12 @@ Result<TrialResult> execute(TrialResult r, const TrialSpec& spec, Method method,
     log.f_e.push_back(f_e);
     log.force.push_back(state.external_wrench.head<3>());
 
-    // The measures over the motion, t_plan in [0, T].
-    const bool in_motion = t_plan >= 0.0 && (online ? reached_at < 0.0 : t_plan <= s.plan_duration);
-    if (in_motion) {
+    // The measures over the scored window: from the onset through the motion and the hold
+    // (the loop ends with the hold; TrialSummary).
+    const bool in_window = t_plan >= 0.0;
+    if (in_window) {
       score_time += dt;
+      course.add(t_plan, dt, log.surrogate.back());
       s.mean_surrogate += dt * log.surrogate.back();
       s.mean_rula += dt * log.rula.back();
       s.mean_f_e += dt * f_e;
@@ -194,13 +202,15 @@ Result<TrialResult> execute(TrialResult r, const TrialSpec& spec, Method method,
     // torque of its last integration substep and the posture the tick ends in (one substep
     // later, 1 ms / plant.substeps: the posture moves by well under a milliradian).
     log.activation.push_back(
-        muscles->tick(plant->state().q_human, rep.tau_human, dt, in_motion).activation);
+        muscles->tick(plant->state().q_human, rep.tau_human, dt, in_window).activation);
     if (!rep.finite) {
       s.ok = false;
       break;
     }
   }
   s.activation = muscles->summary();
+  s.score_area = course.area();
+  s.half_time = course.half_time();
   if (score_time > 0.0) {
     s.mean_surrogate /= score_time;
     s.mean_rula /= score_time;
@@ -228,6 +238,7 @@ TrialResult named(const TrialSpec& spec, Method method) {
 template <class ToLimb>
 Result<void> keep_plan(const planner::Plan& plan, const TrialSpec& spec, Method method,
                        TrialResult& r, ToLimb to_limb) {
+  // Timed by the design's rule (TrialDesign), the same for every method.
   r.summary.plan_status = planner::to_string(plan.status);
   if (plan.size() < 1)
     return make_error(spec.name + ": " + to_string(method) + " planner: " + plan.message);
@@ -235,7 +246,11 @@ Result<void> keep_plan(const planner::Plan& plan, const TrialSpec& spec, Method 
     r.plan.push_back(to_limb(plan.q[k]));
     r.plan_time.push_back(plan.time.size() == plan.size() ? plan.time[k] : 0.0);
   }
-  r.summary.plan_duration = r.plan_time.back();
+  HandPath path{&r.plan_time, {}};
+  for (const Vector4& q : r.plan) path.hand.push_back(spec.arm.fk(q));
+  const PlanTiming timing = plan_timing({path}, spec.design);
+  for (double& t : r.plan_time) t *= timing.scale;
+  r.summary.plan_duration = timing.duration;
   return {};
 }
 

@@ -32,7 +32,8 @@ std::string activation_table(const std::string& columns, const std::vector<Activ
   std::ostringstream md;
   md << "\nMuscle activation (static optimisation of the human's joint torques, "
         "docs/muscles.md): mean +- sd over the trials of each muscle's time-mean activation "
-        "over the motion (0..1; biceps and triceps: the mean of their heads); reserve: % of "
+        "over the scored window (the onset, the motion and the hold; 0..1; biceps and triceps: "
+        "the mean of their heads); reserve: % of "
         "that time a joint needed more torque than the muscles give.\n\n| "
      << columns << " |";
   std::string rule = "|";

@@ -7,17 +7,18 @@
 #include <sstream>
 #include <string_view>
 
+#include "activation_table.hpp"
+#include "csef/baker/bake_job.hpp"
+#include "csef/baker/baked_grid.hpp"
 #include "csef/fields/anthropometry.hpp"
 #include "csef/fields/model_registry.hpp"
 #include "csef/fields/rula_optimum.hpp"
-#include "csef/baker/bake_job.hpp"
-#include "csef/baker/baked_grid.hpp"
-#include "activation_table.hpp"
 #include "csef/sim/arm26_muscles.hpp"
 #include "csef/study/number_text.hpp"
 #include "csef/study/path_output.hpp"
 #include "csef/study/simulation.hpp"
 #include "csef/study/statistics.hpp"
+#include "score_course_table.hpp"
 #include "sim_figures.hpp"
 #include "trial_log_file.hpp"
 
@@ -123,6 +124,17 @@ Result<Prepared> prepare(const CocarryingConfig& c) {
                             q0.error());
         p.starts.push_back(*q0);
       }
+    // Baked before anything is written: a subject whose every start lies in both arms' Omega
+    // (f_e = 0, a zero gradient) has trials that could not tell the methods apart, and the
+    // config is refused (docs/simulation.md).
+    if (Result<void> b = bake_fields(subject, c.grid_points, *sf); !b) return make_error(b.error());
+    bool outside = false;
+    for (std::size_t k = p.starts.size() - c.objects.size() * c.starts.size(); k < p.starts.size();
+         ++k)
+      for (int i = 0; i < 2; ++i)
+        outside = outside || sf->grid[i].as<4>()->sample(p.starts[k][i]).value > 0.0;
+    if (!outside)
+      return make_error(c.path + ": subject " + subject.name + ": " + kEveryStartInOmega);
     p.subjects.push_back(std::move(*sf));
   }
   return p;
@@ -139,6 +151,8 @@ sim::CocarryingSpec trial_spec(const CocarryingConfig& c, const CocarryingSubjec
   spec.world_from_torso.linear() =
       Eigen::AngleAxisd(subject.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   spec.human.body_mass = subject.body_mass;
+  // The reported score with the inputs Omega was built with (force, muscle use, ...).
+  if (subject.field.assessor) spec.design.rula = subject.field.assessor->rula;
   spec.object_depth = object.depth;
   spec.plant.hand_load = 0.5 * object.human_share * object.mass * 9.81;
   spec.q_start_left = q0[0];
@@ -178,10 +192,10 @@ Result<void> run_methods(const sim::CocarryingSpec& spec, const SubjectFields& s
       const sim::TrialResult& a = r->arm[static_cast<std::size_t>(i)];
       const sim::TrialLog& log = a.log;
       for (std::size_t k = 0; k < log.ticks(); k += 20)
-        campaign.series << a.summary.name << "," << spec.subject << "," << sim::to_string(m)
-                        << "," << log.time[k] << "," << log.surrogate[k] << "," << log.f_e[k]
-                        << "," << log.hand[k].x() << "," << log.hand[k].y() << ","
-                        << log.hand[k].z() << "\n";
+        campaign.series << a.summary.name << "," << spec.subject << "," << sim::to_string(m) << ","
+                        << log.time[k] << "," << log.surrogate[k] << "," << log.f_e[k] << ","
+                        << log.hand[k].x() << "," << log.hand[k].y() << "," << log.hand[k].z()
+                        << "\n";
       campaign.rows.push_back({a.summary, spec.subject, object.name, start.name,
                                i == 0 ? "left" : "right", r->d_task, r->max_planned_coupling_error,
                                r->max_executed_coupling_error, r->peak_object_force});
@@ -200,13 +214,11 @@ Result<void> run_trials(const CocarryingConfig& c, Prepared& prepared, const fs:
   for (std::size_t si = 0; si < c.subjects.size(); ++si) {
     const CocarryingSubject& subject = c.subjects[si];
     SubjectFields& sf = prepared.subjects[si];
-    if (Result<void> b = bake_fields(subject, c.grid_points, sf); !b) return b;
     for (const CocarryingObject& object : c.objects)
       for (const CocarryingStart& start : c.starts) {
         const sim::CocarryingSpec spec =
             trial_spec(c, subject, object, start, prepared.starts[next_start++]);
-        if (Result<void> r = run_methods(spec, sf, object, start, dir, campaign, out); !r)
-          return r;
+        if (Result<void> r = run_methods(spec, sf, object, start, dir, campaign, out); !r) return r;
       }
   }
   return {};
@@ -221,7 +233,7 @@ std::string summary_csv(const std::vector<Row>& rows) {
          "d_task_m,max_coupling_error_planned_m,max_coupling_error_executed_m,"
          "peak_object_force_N";
   for (std::string_view m : sim::kArm26MuscleNames) csv << ",mean_a_" << m;
-  csv << ",reserve_time_fraction,f_e_positive_fraction\n";
+  csv << ",reserve_time_fraction,f_e_positive_fraction,score_area,half_score_time_s\n";
   for (const Row& w : rows) {
     const sim::TrialSummary& s = w.s;
     csv << s.name << "," << w.subject << "," << sim::to_string(s.method) << "," << s.plan_status
@@ -233,8 +245,10 @@ std::string summary_csv(const std::vector<Row>& rows) {
         << "," << w.d_task << "," << w.coupling_plan << "," << w.coupling_exec << ","
         << w.object_force;
     for (Eigen::Index i = 0; i < static_cast<Eigen::Index>(sim::kArm26MuscleNames.size()); ++i)
-      csv << "," << (i < s.activation.mean_activation.size() ? s.activation.mean_activation[i] : 0.0);
-    csv << "," << s.activation.reserve_fraction << "," << s.f_e_positive << "\n";
+      csv << ","
+          << (i < s.activation.mean_activation.size() ? s.activation.mean_activation[i] : 0.0);
+    csv << "," << s.activation.reserve_fraction << "," << s.f_e_positive << "," << s.score_area
+        << "," << s.half_time << "\n";
   }
   return csv.str();
 }
@@ -341,8 +355,9 @@ std::pair<std::string, std::string> table2(Statistics& st, std::size_t per_cell)
   return {md.str(), csv.str()};
 }
 
-// The activation table: per subject, arm and method, over its object x start trials.
-std::string cocarrying_activation(const Statistics& st, const std::vector<Row>& trials) {
+// The activation and time-course tables: per subject, arm and method, over its object x
+// start trials.
+std::string cocarrying_tables(const Statistics& st, const std::vector<Row>& trials) {
   std::vector<ActivationRow> rows;
   for (const std::string& subj : st.subjects)
     for (const char* arm : {"left", "right"})
@@ -352,19 +367,26 @@ std::string cocarrying_activation(const Statistics& st, const std::vector<Row>& 
         for (const Row& w : trials)
           if (w.subject == subj && w.arm == arm && w.s.method == m) r.trials.push_back(&w.s);
       }
-  return activation_table("subject | arm | method", rows);
+  return score_course_table("subject | arm | method", rows) +
+         activation_table("subject | arm | method", rows);
 }
 
 std::string summary_markdown(Statistics& st, const std::vector<Row>& trials,
-                             const std::string& reductions) {
+                             const std::string& reductions, const sim::TrialDesign& design) {
   const std::size_t rows = trials.size();
   std::ostringstream md;
   md << "# cocarrying (" << rows / 4 << " trials x 2 methods x 2 arms)\n\n"
-     << "Mean +- sd over the trials per subject, arm and method. Score: time average of the "
-        "continuous RULA surrogate over the motion. f_e > 0: % of the motion outside Omega. "
+     << "Mean +- sd over the trials per subject, arm and method. Both methods are timed by one "
+        "rule ("
+     << sim::timing_text(design)
+     << ") and scored over the same window: the onset, "
+        "the motion and the hold at the target. Score: time average of the continuous RULA "
+        "surrogate over the window, with the assessor inputs of the subject's fields. f_e > 0: "
+        "% of the window outside Omega. "
         "RMSE: planned vs executed human joints "
         "(rad). Effort proxy: integral of the squared human joint torques (N^2 m^2 s).\n\n"
-     << "| subject | arm | method | score | RULA | f_e | f_e > 0 (%) | RMSE q1 | RMSE q2 | RMSE q3 | "
+     << "| subject | arm | method | score | RULA | f_e | f_e > 0 (%) | RMSE q1 | RMSE q2 | RMSE q3 "
+        "| "
         "RMSE q4 | effort | peak force (N) | max tau (Nm) | max dtau/dt (Nm/s) | final hand "
         "error (m) |\n"
      << "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | "
@@ -375,17 +397,18 @@ std::string summary_markdown(Statistics& st, const std::vector<Row>& trials,
         auto& x = st.cell(subj, arm, m);
         md << "| " << subj << " | " << arm << " | " << sim::to_string(m) << " | " << x["score"].pm()
            << " | " << x["rula"].pm() << " | " << x["f_e"].pm() << " | " << x["f_e > 0"].pm(1)
-           << " | " << x["rmse0"].pm() << " | "
-           << x["rmse1"].pm() << " | " << x["rmse2"].pm() << " | " << x["rmse3"].pm() << " | "
-           << x["effort"].pm(1) << " | " << x["force"].pm(1) << " | " << x["tau"].pm(2) << " | "
-           << x["rate"].pm(0) << " | " << x["final"].pm(3) << " |\n";
+           << " | " << x["rmse0"].pm() << " | " << x["rmse1"].pm() << " | " << x["rmse2"].pm()
+           << " | " << x["rmse3"].pm() << " | " << x["effort"].pm(1) << " | " << x["force"].pm(1)
+           << " | " << x["tau"].pm(2) << " | " << x["rate"].pm(0) << " | " << x["final"].pm(3)
+           << " |\n";
       }
-  md << cocarrying_activation(st, trials) << reductions << "\nGrasp distance: the CSEF plans hold it within "
-     << num(1000 * st.worst_plan, 3) << " mm, the executed hands within "
-     << num(1000 * st.worst_exec, 1) << " mm; peak object force " << num(st.peak_object, 1)
-     << " N.\n\nSimulated " << num(st.simulated, 1) << " s (two Pandas, two arms) in "
-     << num(st.wall, 1) << " s of wall time (real-time factor "
-     << num(st.wall > 0 ? st.simulated / st.wall : 0.0, 1) << ").\n";
+  md << cocarrying_tables(st, trials) << reductions
+     << "\nGrasp distance: the CSEF plans hold it within " << num(1000 * st.worst_plan, 3)
+     << " mm, the executed hands within " << num(1000 * st.worst_exec, 1)
+     << " mm; peak object force " << num(st.peak_object, 1) << " N.\n\nSimulated "
+     << num(st.simulated, 1) << " s (two Pandas, two arms) in " << num(st.wall, 1)
+     << " s of wall time (real-time factor " << num(st.wall > 0 ? st.simulated / st.wall : 0.0, 1)
+     << ").\n";
   return md.str();
 }
 
@@ -414,7 +437,8 @@ Result<void> run_cocarrying_study(const CocarryingConfig& c, const std::filesyst
   const auto [t2md, t2csv] = table2(st, per_cell);
   if (auto w = write_text_file((dir / "table2.md").string(), t2md + red); !w) return w;
   if (auto w = write_text_file((dir / "table2.csv").string(), t2csv); !w) return w;
-  if (auto w = write_text_file((dir / "summary.md").string(), summary_markdown(st, rows, red));
+  if (auto w = write_text_file((dir / "summary.md").string(),
+                               summary_markdown(st, rows, red, c.base.design));
       !w)
     return w;
   out << red.substr(1) << "wrote " << (dir / "table2.md").string() << ", "

@@ -113,7 +113,7 @@ std::optional<Error> read_options(const SimConfigValues& v, SimConfig& c) {
       0.7853981633974483;
   if (auto e = read_shared_sim_keys(
           v, {c.grid_points, b.start_delay, b.hold_time, b.human, b.plant, b.impedance,
-              b.robot_seed, b.ptp, b.csef.potential.step, b.csef.timing.max_joint_speed}))
+              b.robot_seed, b.ptp, b.csef.potential.step, b.csef.timing.max_joint_speed, b.design}))
     return e;
   for (auto e : {v.integer("simulation.seed", c.seed),
                  read_posture(v, c, "guidance.target", c.target),

@@ -11,6 +11,9 @@ const std::set<std::string>& shared_sim_keys() {
                                              "simulation.grid_points",
                                              "simulation.start_delay",
                                              "simulation.hold_time",
+                                             "simulation.timing",
+                                             "simulation.motion_time",
+                                             "simulation.peak_hand_speed",
                                              "human.stiffness",
                                              "human.damping",
                                              "human.intent_time_constant",
@@ -98,6 +101,8 @@ std::vector<config::KeySpec> shared_sim_key_specs() {
       closed("simulation.grid_points", Integer, 5, 61, ""),
       closed("simulation.start_delay", Real, 0.0, 10.0, "s"),
       closed("simulation.hold_time", Real, 0.0, 60.0, "s"),
+      open_lo(closed("simulation.motion_time", Real, 0.0, 30.0, "s")),
+      closed("simulation.peak_hand_speed", Real, 0.01, 2.0, "m/s"),
       closed("human.stiffness", Real, 0.0, 1000.0, "Nm/rad"),
       closed("human.damping", Real, 0.0, 100.0, "Nm s/rad"),
       closed("human.intent_time_constant", Real, 0.0, 60.0, "s"),
@@ -131,8 +136,15 @@ std::optional<Error> read_shared_sim_keys(const SimConfigValues& v, const Shared
         v.boolean("plant.friction", to.plant.friction),
         v.real("ptp.max_hand_speed", to.ptp.max_hand_speed),
         v.real("csef.step", to.csef_step),
-        v.real("csef.max_joint_speed", to.csef_max_joint_speed)}) {
+        v.real("csef.max_joint_speed", to.csef_max_joint_speed),
+        v.real("simulation.motion_time", to.design.motion_time),
+        v.real("simulation.peak_hand_speed", to.design.peak_hand_speed)}) {
     if (e) return e;
+  }
+  if (v.has("simulation.timing")) {
+    const std::optional<sim::Timing> t = sim::timing_from_string(v.value("simulation.timing"));
+    if (!t) return v.bad("simulation.timing", "expected duration, hand_speed or planner");
+    to.design.timing = *t;
   }
   return std::nullopt;
 }

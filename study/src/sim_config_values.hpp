@@ -16,6 +16,7 @@
 #include "csef/config/key_spec.hpp"
 #include "csef/config/parse.hpp"
 #include "csef/sim/trial.hpp"
+#include "csef/sim/trial_design.hpp"
 
 namespace csef::study {
 
@@ -100,6 +101,7 @@ struct SharedSimOptions {
   planner::PtpOptions& ptp;            ///< max hand speed (m/s)
   double& csef_step;                   ///< rad
   double& csef_max_joint_speed;        ///< rad/s
+  sim::TrialDesign& design;            ///< timing (motion time s, peak hand speed m/s)
 };
 
 /// Reads the shared keys that are given into `to` (the others keep their values).

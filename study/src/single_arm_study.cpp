@@ -9,10 +9,10 @@
 #include <string_view>
 #include <vector>
 
+#include "activation_table.hpp"
 #include "csef/baker/bake_job.hpp"
 #include "csef/baker/baked_grid.hpp"
 #include "csef/fields/model_registry.hpp"
-#include "activation_table.hpp"
 #include "csef/sim/arm26_muscles.hpp"
 #include "csef/sim/trial.hpp"
 #include "csef/study/number_text.hpp"
@@ -20,6 +20,7 @@
 #include "csef/study/path_output.hpp"
 #include "csef/study/simulation.hpp"
 #include "csef/study/statistics.hpp"
+#include "score_course_table.hpp"
 #include "sim_figures.hpp"
 #include "trial_log_file.hpp"
 
@@ -83,6 +84,8 @@ sim::TrialSpec trial_spec(const SimConfig& c, const SimSubject& subject, const S
   spec.q_start = start.q;
   spec.name = subject.name + "_" + start.name;
   spec.human.body_mass = subject.body_mass;
+  // The reported score with the inputs Omega was built with (force, muscle use, ...).
+  if (subject.field.assessor) spec.design.rula = subject.field.assessor->rula;
   spec.world_from_shoulder = Eigen::Isometry3d::Identity();
   spec.world_from_shoulder.translation() = subject.shoulder;
   spec.world_from_shoulder.linear() =
@@ -123,14 +126,33 @@ Result<void> run_methods(const SimConfig& c, const SubjectSetup& s, const sim::T
   return {};
 }
 
-// Every subject x start (x workpiece) trial, in config order.
-Result<void> run_trials(const SimConfig& c, const fs::path& dir, Campaign& campaign,
-                        std::ostream& out) {
-  std::mt19937_64 rng(c.seed);
-  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+// Every subject's field, baked before anything is written. A subject whose every start lies
+// in Omega (f_e = 0, a zero gradient) has trials that could not tell the methods apart, and
+// the config is refused (docs/simulation.md).
+Result<std::vector<SubjectSetup>> setup_subjects(const SimConfig& c) {
+  std::vector<SubjectSetup> setups;
   for (const SimSubject& subject : c.subjects) {
     Result<SubjectSetup> s = setup_subject(c, subject);
     if (!s) return make_error(s.error());
+    bool outside = false;
+    for (const SimStart& start : c.starts)
+      outside = outside || (s->grid2 ? s->grid2->sample(sim::planar_from_limb(start.q)).value
+                                     : s->grid->sample(start.q).value) > 0.0;
+    if (!outside)
+      return make_error(c.path + ": subject " + subject.name + ": " + kEveryStartInOmega);
+    setups.push_back(std::move(*s));
+  }
+  return setups;
+}
+
+// Every subject x start (x workpiece) trial, in config order.
+Result<void> run_trials(const SimConfig& c, const std::vector<SubjectSetup>& setups,
+                        const fs::path& dir, Campaign& campaign, std::ostream& out) {
+  std::mt19937_64 rng(c.seed);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  for (std::size_t si = 0; si < c.subjects.size(); ++si) {
+    const SimSubject& subject = c.subjects[si];
+    const SubjectSetup* s = &setups[si];
     for (const SimStart& start : c.starts) {
       const int n_work = c.scenario == "drilling" ? c.workpieces : 1;
       for (int w = 0; w < n_work; ++w) {
@@ -140,7 +162,7 @@ Result<void> run_trials(const SimConfig& c, const fs::path& dir, Campaign& campa
         } else {
           const Eigen::Vector3d hand =
               c.drill_point + c.drill_spread * Eigen::Vector3d(unit(rng), unit(rng), unit(rng));
-          Result<sim::Vector4> q = sim::ergonomic_posture(*s->grid, s->arm, hand);
+          Result<sim::Vector4> q = sim::ergonomic_posture(*s->grid, s->arm, hand, spec.design.rula);
           if (!q)
             return make_error(spec.name + ": workpiece " + std::to_string(w + 1) + ": " +
                               q.error());
@@ -161,7 +183,7 @@ std::string summary_csv(const std::vector<sim::TrialSummary>& summaries) {
          "mean_f_e,rmse_q1,rmse_q2,rmse_q3,rmse_q4,effort_N2m2s,peak_force_N,max_torque_Nm,"
          "max_torque_rate_Nm_s,final_hand_error_m,sim_time_s,wall_time_s";
   for (std::string_view m : sim::kArm26MuscleNames) csv << ",mean_a_" << m << ",peak_a_" << m;
-  csv << ",reserve_time_fraction,f_e_positive_fraction\n";
+  csv << ",reserve_time_fraction,f_e_positive_fraction,score_area,half_score_time_s\n";
   for (const auto& s : summaries) {
     csv << s.name << "," << s.subject << "," << sim::to_string(s.method) << "," << s.plan_status
         << "," << (s.ok ? 1 : 0) << "," << s.plan_duration << "," << s.mean_surrogate << ","
@@ -175,13 +197,13 @@ std::string summary_csv(const std::vector<sim::TrialSummary>& summaries) {
       csv << "," << (k < a.mean_activation.size() ? a.mean_activation[k] : 0.0) << ","
           << (k < a.peak_activation.size() ? a.peak_activation[k] : 0.0);
     }
-    csv << "," << a.reserve_fraction << "," << s.f_e_positive << "\n";
+    csv << "," << a.reserve_fraction << "," << s.f_e_positive << "," << s.score_area << ","
+        << s.half_time << "\n";
   }
   return csv.str();
 }
 
 using MeasureStats = std::map<std::string, SampleStat>;  // measure name -> values over trials
-
 
 // One subject's statistics per method.
 std::map<sim::Method, MeasureStats> subject_stats(const std::vector<sim::TrialSummary>& summaries,
@@ -206,9 +228,10 @@ std::map<sim::Method, MeasureStats> subject_stats(const std::vector<sim::TrialSu
   return st;
 }
 
-// The activation table: per subject and method, over its trials (activation_table.hpp).
-std::string activation_markdown(const SimConfig& c, const std::vector<std::string>& order,
-                                const std::vector<sim::TrialSummary>& summaries) {
+// The rows of the activation and time-course tables: per subject and method, its trials.
+std::vector<ActivationRow> subject_method_rows(const SimConfig& c,
+                                               const std::vector<std::string>& order,
+                                               const std::vector<sim::TrialSummary>& summaries) {
   std::vector<ActivationRow> rows;
   for (const std::string& subj : order)
     for (sim::Method m : c.methods) {
@@ -217,7 +240,7 @@ std::string activation_markdown(const SimConfig& c, const std::vector<std::strin
       for (const auto& s : summaries)
         if (s.subject == subj && s.method == m) r.trials.push_back(&s);
     }
-  return activation_table("subject | method", rows);
+  return rows;
 }
 
 const char* method_label(sim::Method m) {
@@ -324,9 +347,14 @@ std::pair<std::string, std::string> summary_markdown(
   std::ostringstream md;
   md << "# " << c.scenario << " (" << summaries.size() / c.methods.size() << " trials x "
      << c.methods.size() << " methods)\n\n"
-     << "Mean +- sd over the trials. Score: time average of the continuous RULA surrogate over "
-        "the motion; reduction = (PTP - CSEF) / PTP of the mean scores. f_e > 0: % of the motion "
-        "outside Omega (where the field's gradient can act). RMSE: planned vs "
+     << "Mean +- sd over the trials. Every method is timed by one rule ("
+     << sim::timing_text(c.base.design)
+     << ") and scored over the same window: the onset, the motion "
+     << "and the " << num(c.base.hold_time, 1)
+     << " s hold at the target. Score: time average of the continuous RULA surrogate over the "
+        "window, with the assessor inputs of the subject's field; reduction = (PTP - CSEF) / PTP "
+        "of the mean scores. f_e > 0: % of the window outside Omega (where the field's gradient "
+        "can act). RMSE: planned vs "
         "executed human joints (rad). Effort proxy: integral of the squared human joint "
         "torques.\n\n"
      << "| subject | method | score | RULA | f_e | f_e > 0 (%) | RMSE q1 | RMSE q2 | RMSE q3 | "
@@ -345,10 +373,9 @@ std::pair<std::string, std::string> summary_markdown(
       MeasureStats& x = st[m];
       md << "| " << subj << " | " << sim::to_string(m) << " | " << x["score"].pm() << " | "
          << x["rula"].pm() << " | " << x["f_e"].pm() << " | " << x["f_e > 0"].pm(1) << " | "
-         << x["rmse0"].pm() << " | "
-         << x["rmse1"].pm() << " | " << x["rmse2"].pm() << " | " << x["rmse3"].pm() << " | "
-         << x["effort"].pm(1) << " | " << x["force"].pm(1) << " | " << x["tau"].pm(2) << " | "
-         << x["rate"].pm(0) << " |\n";
+         << x["rmse0"].pm() << " | " << x["rmse1"].pm() << " | " << x["rmse2"].pm() << " | "
+         << x["rmse3"].pm() << " | " << x["effort"].pm(1) << " | " << x["force"].pm(1) << " | "
+         << x["tau"].pm(2) << " | " << x["rate"].pm(0) << " |\n";
     }
     reductions << "| " << subj << " |";
     for (sim::Method m : c.methods) reductions << " " << num(st[m]["score"].mean(), 3) << " |";
@@ -361,7 +388,8 @@ std::pair<std::string, std::string> summary_markdown(
   }
   double wall = 0, simulated = 0;
   for (const auto& s : summaries) wall += s.wall_time, simulated += s.sim_time;
-  md << activation_markdown(c, order, summaries);
+  const std::vector<ActivationRow> rows = subject_method_rows(c, order, summaries);
+  md << score_course_table("subject | method", rows) << activation_table("subject | method", rows);
   if (has_ptp) md << paired_markdown(c, order, summaries);
   md << reductions.str() << "\nSimulated " << num(simulated, 1) << " s in " << num(wall, 1)
      << " s of wall time (real-time factor " << num(wall > 0 ? simulated / wall : 0.0, 1) << ").\n";
@@ -374,13 +402,15 @@ std::pair<std::string, std::string> summary_markdown(
 Result<void> run_single_arm_study(const SimConfig& c, const std::filesystem::path& dir,
                                   const SimulationOptions& options, std::ostream& out) {
   using namespace single_arm;
+  Result<std::vector<SubjectSetup>> setups = setup_subjects(c);
+  if (!setups) return make_error(setups.error());
   std::error_code ec;
   std::filesystem::create_directories(dir / "trials", ec);
   if (ec || !std::filesystem::is_directory(dir / "trials"))
     return make_error(dir.string() + ": cannot create the output folder");
   Campaign campaign;
   campaign.series << "trial,subject,method,time,surrogate,f_e,hand_x,hand_y,hand_z\n";
-  if (Result<void> r = run_trials(c, dir, campaign, out); !r) return r;
+  if (Result<void> r = run_trials(c, *setups, dir, campaign, out); !r) return r;
   const std::vector<sim::TrialSummary>& summaries = campaign.summaries;
   if (auto w = write_text_file((dir / "summary.csv").string(), summary_csv(summaries)); !w)
     return w;

@@ -211,3 +211,28 @@ TEST_CASE("The shared simulation keys read alike in both scenarios", "[sim][cli]
   CHECK_FALSE(guidance->base.plant.friction);
   CHECK_FALSE(cocarrying->base.plant.plant.friction);
 }
+
+TEST_CASE("A co-carrying config whose every start lies in both arms' Omega is refused",
+          "[sim][cli][cocarrying]") {
+  const auto dir = test::scratch_dir("cocarrying_in_omega");
+  // The carrying field with tau = 3.5: every posture of the task scores at most 3 (the
+  // surrogate with force +1 saturates there), so Omega holds every start.
+  std::ifstream in(test::source_path("configs/s1_carrying.ini"));
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string field = text.str();
+  const std::size_t at = field.find("\ntau = 2.5\n");
+  REQUIRE(at != std::string::npos);
+  field.replace(at, 11, "\ntau = 3.5\n");
+  const std::string field_path = test::write_text(dir / "field.ini", field);
+  const std::string config = test::write_text(
+      dir / "co.ini", "[simulation]\nscenario = cocarrying\ngrid_points = 7\n[subject.S1]\nfield = " +
+                          field_path +
+                          "\n[object.A]\nwidth = 0.4\ndepth = 0.35\n[start.a]\ncenter = 0.35, 0, "
+                          "-0.25\n");
+  const auto out = dir / "out";
+  test::check_refused(test::csef_run({"simulate", config, "--out", out.string()}),
+                      "co.ini: subject S1: every start is in Omega: f_e is zero and the trial "
+                      "cannot test the field",
+                      out);
+}

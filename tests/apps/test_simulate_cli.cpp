@@ -72,6 +72,9 @@ TEST_CASE("Bad simulation configs: one line, exit 2, nothing written", "[sim][cl
       {"[simulation]\nmethods = csef, walk\n", "expected csef, ptp, online"},
       {"[human]\nmodel = planar2\n", "needs a kind = csef, model = planar2 bake config"},
       {"[subject.S1]\nheight = 1.7\n", "only with human.model = planar2"},
+      {"[simulation]\ntiming = fast\n",
+       "simulation.timing = 'fast': expected duration, hand_speed or planner"},
+      {"[simulation]\nmotion_time = 0\n", "simulation.motion_time = '0': must be in (0, 30] s"},
   };
   for (const auto& [extra, message] : cases) {
     const auto out = dir / "out";
@@ -86,4 +89,19 @@ TEST_CASE("Bad simulation configs: one line, exit 2, nothing written", "[sim][cl
   CHECK(directory.code == 2);
   CHECK(test::line_count(directory.err) == 1);
   CHECK(directory.err.find("not a regular file") != std::string::npos);
+}
+
+TEST_CASE("A config whose every start lies in Omega is refused before anything is written",
+          "[sim][cli]") {
+  const auto dir = test::scratch_dir("simulate_in_omega");
+  // RULA's optimum for guidance (surrogate 1, inside Omega = {S <= 1.5}) as the only start.
+  const std::string config = test::write_text(
+      dir / "sim.ini", "[simulation]\nscenario = guidance\ngrid_points = 25\n[subject.S1]\nfield = " +
+                           test::source_path("configs/s1_guidance.ini") +
+                           "\n[start.a]\nq = 0, 0, 0, -0.1745\n");
+  const auto out = dir / "out";
+  test::check_refused(test::csef_run({"simulate", config, "--out", out.string()}),
+                      "sim.ini: subject S1: every start is in Omega: f_e is zero and the trial "
+                      "cannot test the field",
+                      out);
 }

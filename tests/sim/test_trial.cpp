@@ -1,11 +1,13 @@
 // A guidance trial end to end on a small analytic field: both methods plan from the same
 // start to the same target, execute within the Panda's limits and reach the target.
+#include <cmath>
 #include <numbers>
 
 #include <catch2/catch.hpp>
 
 #include "csef/fields/models/upper_limb4/presets.hpp"
 #include "csef/fields/numbers.hpp"
+#include "csef/fields/rula_surrogate.hpp"
 #include "csef/sim/arm26_muscles.hpp"
 #include "csef/sim/trial.hpp"
 #include "planner_test_util.hpp"
@@ -60,7 +62,7 @@ TEST_CASE("Guidance trial: CSEF and PTP plans executed in closed loop", "[sim][t
   }
 }
 
-TEST_CASE("Trial: muscle activation and the share outside Omega, summarised over the motion",
+TEST_CASE("Trial: muscle activation, the share outside Omega and the score's course, summarised over the scored window",
           "[sim][trial][muscles]") {
   const fields::UpperLimb4 arm;
   const runtime::Grid<4> grid =
@@ -73,23 +75,41 @@ TEST_CASE("Trial: muscle activation and the share outside Omega, summarised over
   REQUIRE(log.activation.size() == log.ticks());
   const int muscles = static_cast<int>(sim::kArm26MuscleNames.size());
   REQUIRE(a.mean_activation.size() == muscles);
-  // Recomputed from the log: the time-mean and peak over the motion window (plan time 0 to T,
-  // the window of the mean score), every tick 1 ms.
+  // Recomputed from the log: the time-mean and peak over the scored window (from the onset
+  // through the motion and the hold, the window of the mean score), every tick 1 ms.
   const double dt = spec.plant.control_period;
   sim::MuscleVector mean = sim::MuscleVector::Zero(muscles), peak = mean;
   int in_window = 0, outside_omega = 0;
+  double area = 0.0, half_time = NAN, score_sum = 0.0;
+  const double s0 = fields::rula_surrogate(arm, spec.q_start)->value;
+  const double s1 = fields::rula_surrogate(arm, spec.q_target)->value;
+  REQUIRE(s1 < s0);
   for (std::size_t k = 0; k < log.ticks(); ++k) {
     REQUIRE(log.activation[k].size() == muscles);
     CHECK((log.activation[k].array() >= 0.0).all());
     CHECK((log.activation[k].array() <= 1.0).all());
     const double t_plan = log.time[k] - spec.start_delay;
-    if (t_plan < 0.0 || t_plan > r->summary.plan_duration) continue;
+    if (t_plan < 0.0) continue;
+    area += dt * log.surrogate[k];
+    score_sum += log.surrogate[k];
+    if (std::isnan(half_time) && log.surrogate[k] <= 0.5 * (s0 + s1)) half_time = t_plan;
     mean += log.activation[k];
     peak = peak.cwiseMax(log.activation[k]);
     ++in_window;
     outside_omega += log.f_e[k] > 0.0;
   }
   REQUIRE(in_window > 100);
+  // The window is the motion (the default design: every plan lasts 2 s) and the hold.
+  CHECK(r->summary.plan_duration == Approx(2.0).epsilon(1e-12));
+  CHECK(in_window == static_cast<int>(std::lround((2.0 + spec.hold_time) / dt)));
+  CHECK(r->summary.score_area == Approx(area).epsilon(1e-12));
+  CHECK(r->summary.mean_surrogate == Approx(score_sum / in_window).epsilon(1e-12));
+  // Halfway from the start's score to the target's, or never (NaN: the passive follower's
+  // swivel may end elsewhere).
+  if (std::isnan(half_time))
+    CHECK(std::isnan(r->summary.half_time));
+  else
+    CHECK(r->summary.half_time == half_time);
   CHECK(a.ticks + a.failed_ticks == in_window);
   CHECK(a.failed_ticks == 0);
   CHECK(a.duration == Approx(in_window * dt).epsilon(1e-12));

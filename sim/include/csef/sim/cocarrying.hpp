@@ -42,6 +42,9 @@ struct CocarryingSpec {
   planner::PtpOptions ptp;            ///< PTP baseline (one duration for both hands)
   double start_delay = 0.6;           ///< s at rest before the references move
   double hold_time = 1.5;             ///< s the final references are held
+  /// The plans' timing (one factor for both arms) and the assessor inputs of the reported
+  /// score (trial_design.hpp); the scored window is the single-arm trial's (TrialSummary).
+  TrialDesign design;
 };
 
 struct CocarryingResult {

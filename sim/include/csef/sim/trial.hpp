@@ -17,6 +17,7 @@
 #include "csef/runtime/grid.hpp"
 #include "csef/sim/activation_summary.hpp"
 #include "csef/sim/coupled_plant.hpp"
+#include "csef/sim/trial_design.hpp"
 
 namespace csef::sim {
 
@@ -46,6 +47,8 @@ struct TrialSpec {
   planner::PtpOptions ptp;            ///< PTP baseline
   double start_delay = 0.6;           ///< s at rest before the reference moves (the stiffness ramp)
   double hold_time = 1.5;             ///< s the final reference is held after the plan ends
+  /// The plan's timing, the assessor inputs of the reported score (trial_design.hpp).
+  TrialDesign design;
   /// CsefOnline: the online planner's step per tick (rad); |q_human - q_target| (rad) at which
   /// the target counts as reached -- looser than a plan's, as the robot holds only the hand
   /// and the elbow swivel is the human's; the longest run (s, after the start delay).
@@ -76,16 +79,24 @@ struct TrialSummary {
   Method method = Method::Csef;
   std::string plan_status;         ///< the planner's status ("reached", ...)
   bool ok = false;                 ///< planned, executed without a non-finite state
-  double plan_duration = 0.0;      ///< s
-  double mean_surrogate = 0.0;     ///< time average over the motion of the RULA surrogate
+  double plan_duration = 0.0;      ///< s, after the design's timing (TrialDesign)
+  /// The scored window: from the onset (the end of the start delay) through the motion and
+  /// the hold at the target, the same for every method (online: until hold_time after the
+  /// target is reached, or the timeout). Every mean below is over it.
+  double mean_surrogate = 0.0;     ///< time average of the RULA surrogate (spec.design.rula)
   double mean_rula = 0.0;          ///< ... of the RULA grand score
   double mean_f_e = 0.0;           ///< ... of the baked CSEF (weighted rad)
+  /// The surrogate's time course (ScoreCourse): its area over the window (score x s) and
+  /// the time after the onset at which it first comes halfway from the start posture's score
+  /// to the target posture's (s; NaN: never, or the target scores no lower).
+  double score_area = 0.0;
+  double half_time = NAN;
   /// Share of the motion with f_e > 0, outside Omega, in [0, 1]: where it is 0 the field's
   /// gradient was zero throughout and the trial could not test it.
   double f_e_positive = 0.0;
-  Vector4 rmse = Vector4::Zero();  ///< planned vs executed human joints over the motion (rad)
+  Vector4 rmse = Vector4::Zero();  ///< planned vs executed human joints over the window (rad)
   double effort = 0.0;             ///< integral of |human joint torques|^2 (N^2 m^2 s)
-  /// Muscle activation over the motion (the window of mean_surrogate): per muscle of
+  /// Muscle activation over the window of mean_surrogate: per muscle of
   /// arm26_muscles (kArm26MuscleNames) the time-mean and peak, and the reserves' use, from
   /// static optimisation of the human's joint torques at every tick (docs/muscles.md).
   ActivationSummary activation;
@@ -114,9 +125,10 @@ Result<TrialResult> run_trial(const runtime::Grid<4>& field, const TrialSpec& sp
 Result<TrialResult> run_trial(const runtime::Grid<2>& field, const TrialSpec& spec, Method method);
 
 /// The posture of least baked f_e whose hand is at `hand` (m, shoulder frame), ties (inside
-/// Omega f_e = 0) broken by the lower RULA surrogate, over 720 swivel angles of both Euler
-/// branches within the limits; error when none is feasible.
+/// Omega f_e = 0) broken by the lower RULA surrogate (with `rula`'s inputs), over 720 swivel
+/// angles of both Euler branches within the limits; error when none is feasible.
 Result<Vector4> ergonomic_posture(const runtime::Grid<4>& field, const fields::UpperLimb4& arm,
-                                  const Eigen::Vector3d& hand);
+                                  const Eigen::Vector3d& hand,
+                                  const fields::RulaOptions& rula = {});
 
 }  // namespace csef::sim

@@ -15,6 +15,11 @@
 
 namespace csef::study {
 
+/// The refusal of a subject whose every start posture lies inside Omega (after the subject's
+/// name): a trial there has f_e = 0 and no gradient to follow, so it cannot test the field.
+inline constexpr const char* kEveryStartInOmega =
+    "every start is in Omega: f_e is zero and the trial cannot test the field";
+
 struct SimulationOptions {
   bool figures = true;  ///< draw sim_*.png (tools/plot_sim.py; python3 with matplotlib)
 };
