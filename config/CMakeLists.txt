@@ -3,5 +3,6 @@
 # (its config-file parser) stays private, as does csef::formats (its regular-file check).
 csef_add_library(config
   SOURCES src/parse.cpp src/key_spec.cpp src/bake_config.cpp src/text_file.cpp src/program_options_error.cpp
+          src/point_columns.cpp
   PUBLIC csef_baker csef_fields csef_runtime
   PRIVATE csef::formats Boost::program_options)

@@ -132,6 +132,46 @@ TEST_CASE("query: bad point lines are named by line number") {
   CHECK(r.err.find("none.csv: no such file") != std::string::npos);
 }
 
+TEST_CASE("query: a header line picks the field's axis columns, so the tool's own CSVs go in") {
+  const auto dir = scratch_dir("query-header");
+  const std::string file = (dir / "f.h5").string();
+  REQUIRE(csef_run({"bake", source_path("configs/paper_2dof.ini"), "--out", file, "-q"}).code == 0);
+  // A slice's CSV (columns q1, q2, value, g_q1, g_q2, status) queried back gives its values.
+  const std::string slice = (dir / "s.csv").string();
+  REQUIRE(csef_run({"slice", file, "--csv", slice, "--pixels", "8"}).code == 0);
+  auto r = csef_run({"query", file, "--points", slice});
+  INFO(r.err);
+  REQUIRE(r.code == 0);
+  std::ifstream slice_file(slice);
+  std::stringstream rows, answers(r.out);
+  rows << slice_file.rdbuf();
+  std::string row, answer;
+  std::getline(rows, row);  // the header
+  int n = 0;
+  while (std::getline(rows, row) && std::getline(answers, answer)) {
+    const auto cell = [](const std::string& s, int i) {
+      std::stringstream ss(s);
+      std::string c;
+      for (int k = 0; k <= i; ++k) std::getline(ss, c, ',');
+      return std::stod(c);
+    };
+    CHECK(cell(answer, 0) == Approx(cell(row, 2)).epsilon(1e-5).margin(1e-5));  // 6 digits in the CSV
+    ++n;
+  }
+  CHECK(n == 64);
+  // Columns in any order, among others; a header without an axis is one line naming it.
+  r = csef_run({"query", file}, "t,q2,x,q1\n0,0.5,9,0.25\n");
+  CHECK(r.code == 0);
+  const auto direct = csef_run({"query", file}, "0.25,0.5\n");
+  CHECK(r.out == direct.out);
+  r = csef_run({"query", file}, "t,q1\n0,1\n");
+  CHECK(r.code == 2);
+  CHECK(r.err == "csef query: stdin line 1: header names no column 'q2' (columns: t, q1)\n");
+  r = csef_run({"query", file}, "q1,q2\n0.1,ok\n");
+  CHECK(r.code == 2);
+  CHECK(r.err == "csef query: stdin line 2: column 2: 'ok' is not a number\n");
+}
+
 TEST_CASE("--help everywhere") {
   for (const char* cmd : {"bake", "inspect", "query", "verify"}) {
     auto r = csef_run({cmd, "--help"});

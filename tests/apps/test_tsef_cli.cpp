@@ -72,9 +72,11 @@ TEST_CASE("tsef 2-DoF: the shipped config bakes, inspects, queries and verifies"
   REQUIRE(q.code == 0);
   CHECK(q.out.find(",ok\n") != std::string::npos);
   CHECK(q.out.find("1000,0,0,out_of_bounds") != std::string::npos);
-  auto verify = csef_run({"verify", out, "--samples", "40"});
+  // --samples is the number of voxels checked, above the default 60 too.
+  auto verify = csef_run({"verify", out, "--samples", "100"});
   INFO(verify.out << verify.err);
   CHECK(verify.code == 0);
+  CHECK(verify.out.find(" 100 random reachable voxels") != std::string::npos);
 }
 
 TEST_CASE("tsef 4-DoF: HDF5 and OctoMap outputs agree, verify passes, both arms") {

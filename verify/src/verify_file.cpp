@@ -27,7 +27,7 @@ Result<FileVerifyReport> verify_file(const formats::FieldFile& file,
   if (file.kind == "tsef") {
     out.verifier = FileVerifier::Tsef;
     TsefVerifyOptions& to = out.tsef_options;
-    to.voxels = std::min<std::uint64_t>(options.samples, 60);
+    to.voxels = options.tsef_voxels;
     to.seed = options.seed;
     if (options.tolerance >= 0) to.tolerance = options.tolerance;
     to.quantize_error = out.quantize_error;

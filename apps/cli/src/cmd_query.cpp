@@ -3,20 +3,48 @@
 #include <fstream>
 #include <istream>
 #include <ostream>
+#include <utility>
 
 #include "command_line.hpp"
+#include "csef/config/point_columns.hpp"
 #include "csef/formats/hdf5_io.hpp"
 #include "csef/formats/input_file.hpp"
 
 namespace csef::cli {
 namespace po = boost::program_options;
+namespace {
+// The coordinates in a row of a file with a header: the header's axis columns, in axis order
+// (the other cells, e.g. a status, are not read).
+Result<std::vector<double>> pick_columns(const std::string& line,
+                                         const std::vector<std::size_t>& columns) {
+  std::vector<std::string_view> cells;
+  for (std::string_view rest = line;;) {
+    const std::size_t comma = rest.find(',');
+    cells.push_back(rest.substr(0, comma));
+    if (comma == std::string_view::npos) break;
+    rest.remove_prefix(comma + 1);
+  }
+  std::vector<double> q;
+  for (std::size_t c : columns) {
+    if (c >= cells.size())
+      return make_error(std::to_string(cells.size()) + " columns, fewer than the header's");
+    Result<std::vector<double>> v = parse_coordinate_list(cells[c]);
+    if (!v || v->size() != 1)
+      return make_error("column " + std::to_string(c + 1) + ": '" + std::string(cells[c]) +
+                        "' is not a number");
+    q.push_back(v->front());
+  }
+  return q;
+}
+}  // namespace
 
 int run_query(const Args& args, std::istream& in, std::ostream& out, std::ostream& err) {
   po::options_description desc("options");
   desc.add_options()("file", po::value<std::string>()->required(), "baked field (.h5)")(
-      "points,p", po::value<std::string>(), "CSV file, one point per line (default: stdin)")(
-      "interpolation,i", po::value<std::string>()->default_value("linear"),
-      "linear (n-linear, C0) or hermite (C1, needs stored gradients)");
+      "points,p", po::value<std::string>(),
+      "CSV file, one point per line (default: stdin); a header line picks the columns named after "
+      "the field's axes")("interpolation,i", po::value<std::string>()->default_value("linear"),
+                          "linear (n-linear, C0) or hermite (C1, needs stored gradients)");
   po::positional_options_description pos;
   pos.add("file", 1);
   ParsedCommand p = parse_command("query", args, desc, pos, "FILE.h5 [--points CSV]", out, err);
@@ -52,9 +80,21 @@ int run_query(const Args& args, std::istream& in, std::ostream& out, std::ostrea
   std::string line;
   std::vector<double> g(static_cast<std::size_t>(d));
   char buf[64];
+  std::vector<std::string> axes;
+  for (const formats::AxisInfo& a : file->axes) axes.push_back(a.name);
+  std::optional<std::vector<std::size_t>> columns;  // from a header line naming the axes
+  bool first = true;
   for (int number = 1; std::getline(lines, line); ++number) {
     if (trim(line).empty() || trim(line).front() == '#') continue;
-    Result<std::vector<double>> q = parse_coordinate_list(line);
+    if (std::exchange(first, false)) {
+      Result<std::optional<std::vector<std::size_t>>> h = config::header_columns(line, axes);
+      if (!h)
+        return err << "csef query: " << source << " line " << number << ": " << h.error() << "\n",
+               kExitBadInput;
+      if ((columns = *h)) continue;
+    }
+    Result<std::vector<double>> q =
+        columns ? pick_columns(line, *columns) : parse_coordinate_list(line);
     if (!q)
       return err << "csef query: " << source << " line " << number << ": " << q.error() << "\n",
              kExitBadInput;

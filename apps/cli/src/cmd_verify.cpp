@@ -101,7 +101,8 @@ int run_verify(const Args& args, std::ostream& out, std::ostream& err) {
   po::options_description desc("options");
   desc.add_options()("file", po::value<std::string>()->required(), "baked field (.h5)")(
       "samples,n", po::value<std::string>()->default_value("20000"),
-      "random points (and as many random cell midpoints)")(
+      "random points (and as many random cell midpoints); a TSEF: random reachable voxels "
+      "(default 60)")(
       "tolerance,t", po::value<std::string>(),
       "max |value error| (rad); default: half the weighted cell diagonal + float rounding "
       "(assessor fields: the bounds derived in docs/distance_transform.md)")(
@@ -116,6 +117,7 @@ int run_verify(const Args& args, std::ostream& out, std::ostream& err) {
   Result<long long> n = parse_integer(p.vm["samples"].as<std::string>(), 1, 1'000'000'000);
   if (!n) return err << "csef verify: --samples: " << n.error() << "\n", kExitBadInput;
   options.samples = static_cast<std::uint64_t>(n.value());
+  if (!p.vm["samples"].defaulted()) options.tsef_voxels = options.samples;
   Result<long long> seed = parse_integer(p.vm["seed"].as<std::string>(), 0, 1ll << 62);
   if (!seed) return err << "csef verify: --seed: " << seed.error() << "\n", kExitBadInput;
   options.seed = static_cast<std::uint64_t>(seed.value());

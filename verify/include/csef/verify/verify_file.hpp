@@ -17,8 +17,11 @@ namespace csef::verify {
 /// What a file's check may be given, whichever verifier runs.
 struct FileVerifyOptions {
   /// Points checked: the analytic check's random points (and as many cell midpoints); the
-  /// assessor check's nodes, at most 2000; the TSEF check's voxels, at most 60.
+  /// assessor check's nodes, at most 2000.
   std::uint64_t samples = 20000;
+  /// The TSEF check's random reachable voxels, each against an independent brute-force
+  /// ergonomic IK (milliseconds per voxel, so fewer than `samples`; `csef verify -n` sets both).
+  std::uint64_t tsef_voxels = 60;
   std::uint64_t seed = 1;
   /// Max |value error| (rad); < 0: each verifier's default (the analytic check's derived
   /// bound, the assessor check's derived bounds, the TSEF check's 1e-3 rad).

@@ -1,0 +1,22 @@
+// Point files with a header (`csef query --points`): the tool's own CSVs (plan paths, slices,
+// trial series) start with a line of column names; the columns named after the field's axes
+// are its coordinates, whatever else the file holds and in whatever order.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "csef/runtime/result.hpp"
+
+namespace csef::config {
+
+/// For the first line of a point file: nullopt when it is not a header (a line of numbers,
+/// or one whose cells do not all start like names: a bad point line); else, per axis in `axes`' order, the index of the column of that name. Errors: a header
+/// that names no column for some axis ("header names no column 'q3' (columns: t, q1, q2)"),
+/// or names one twice.
+Result<std::optional<std::vector<std::size_t>>> header_columns(
+    std::string_view line, const std::vector<std::string>& axes);
+
+}  // namespace csef::config
