@@ -13,6 +13,7 @@ Kinds of block:
                                  co-carrying, its sentence on the grasp distance)
     simulate CONFIG activation   the per-subject muscle activation table of summary.md
     simulate CONFIG course       the per-subject score time-course table of summary.md
+    simulate CONFIG sensitivity  the sweep's table (`csef simulate CONFIG --sensitivity`)
     simulate CONFIG table2       co-carrying: ours beside the paper's Table II, and reductions
     table1 CONFIG table          Table I (named cases; the timing row left out)
     table1 CONFIG random         the random cases' success rates (the timing column left out)
@@ -66,12 +67,12 @@ class Runs:
     def __init__(self, csef, scratch):
         self.csef, self.scratch, self.done = csef, pathlib.Path(scratch), {}
 
-    def folder(self, command, config):
-        key = (command, config)
+    def folder(self, command, config, extra=()):
+        key = (command, config, tuple(extra))
         if key not in self.done:
             out = self.scratch / f"run{len(self.done)}"
             if command == "simulate":
-                args = [self.csef, "simulate", config, "--out", str(out), "--no-figures"]
+                args = [self.csef, "simulate", config, "--out", str(out), "--no-figures", *extra]
             else:
                 args = [self.csef, "experiment", "table1", "--config", config, "--out", str(out),
                         "--no-figures"]
@@ -88,6 +89,9 @@ def block_text(runs, spec):
     if len(words) != 3 or words[0] not in ("simulate", "table1"):
         sys.exit(f"doc_results: unknown results block '{spec}'")
     command, config, part = words
+    if command == "simulate" and part == "sensitivity":
+        out = runs.folder(command, config, ["--sensitivity"])
+        return "\n".join(tables((out / "sensitivity.md").read_text())[0]) + "\n"
     out = runs.folder(command, config)
     if command == "simulate":
         if part == "table2":

@@ -8,10 +8,13 @@ Result<void> run_simulation(const std::string& config_path, const std::filesyste
   if (is_cocarrying_config(config_path)) {
     Result<CocarryingConfig> config = load_cocarrying_config(config_path);
     if (!config) return make_error(config.error());
+    if (options.sensitivity)
+      return make_error(config_path + ": the sensitivity sweep runs guidance and drilling configs");
     return run_cocarrying_study(*config, dir, options, out);
   }
   Result<SimConfig> config = load_sim_config(config_path);
   if (!config) return make_error(config.error());
+  if (options.sensitivity) return run_sensitivity_study(*config, dir, options, out);
   return run_single_arm_study(*config, dir, options, out);
 }
 

@@ -22,6 +22,7 @@
 #include "csef/study/statistics.hpp"
 #include "score_course_table.hpp"
 #include "sim_figures.hpp"
+#include "single_arm_trials.hpp"
 #include "trial_log_file.hpp"
 
 namespace csef::study {
@@ -97,6 +98,7 @@ sim::TrialSpec trial_spec(const SimConfig& c, const SimSubject& subject, const S
 struct Campaign {
   std::vector<sim::TrialSummary> summaries;
   std::ostringstream series;  // downsampled curves for the figures
+  bool in_memory = false;     // no logs, no curves, no line per trial (a sensitivity point)
 };
 
 // Runs `spec` with each of the config's methods; writes each log, appends the curves and the
@@ -107,6 +109,11 @@ Result<void> run_methods(const SimConfig& c, const SubjectSetup& s, const sim::T
     Result<sim::TrialResult> r =
         s.grid2 ? sim::run_trial(*s.grid2, spec, m) : sim::run_trial(*s.grid, spec, m);
     if (!r) return make_error(r.error());
+    r->summary.subject = spec.subject + " (" + s.side + ")";
+    if (campaign.in_memory) {
+      campaign.summaries.push_back(r->summary);
+      continue;
+    }
     const std::string file = spec.name + "_" + sim::to_string(m) + ".h5";
     if (auto wr = write_single_arm_log((dir / "trials" / file).string(), *r); !wr)
       return make_error(wr.error());
@@ -116,7 +123,6 @@ Result<void> run_methods(const SimConfig& c, const SubjectSetup& s, const sim::T
                       << log.time[k] << "," << log.surrogate[k] << "," << log.f_e[k] << ","
                       << log.hand[k].x() << "," << log.hand[k].y() << "," << log.hand[k].z()
                       << "\n";
-    r->summary.subject = spec.subject + " (" + s.side + ")";
     campaign.summaries.push_back(r->summary);
     out << spec.name << " " << sim::to_string(m) << ": plan " << r->summary.plan_status
         << ", mean RULA surrogate " << num(r->summary.mean_surrogate, 3) << ", peak force "
@@ -398,6 +404,23 @@ std::pair<std::string, std::string> summary_markdown(
 
 }  // namespace
 }  // namespace single_arm
+
+Result<std::vector<sim::TrialSummary>> run_single_arm_trials(const SimConfig& c) {
+  using namespace single_arm;
+  Result<std::vector<SubjectSetup>> setups = setup_subjects(c);
+  if (!setups) return make_error(setups.error());
+  Campaign campaign;
+  campaign.in_memory = true;
+  std::ostringstream quiet;
+  if (Result<void> r = run_trials(c, *setups, {}, campaign, quiet); !r)
+    return make_error(r.error());
+  return campaign.summaries;
+}
+
+Result<PairedComparison> score_against_ptp(const std::vector<sim::TrialSummary>& summaries,
+                                           const std::string& subject, sim::Method m) {
+  return single_arm::paired_against_ptp(summaries, subject, m, "score");
+}
 
 Result<void> run_single_arm_study(const SimConfig& c, const std::filesystem::path& dir,
                                   const SimulationOptions& options, std::ostream& out) {

@@ -2,6 +2,11 @@
 // and bad configs give one clear line and exit 2 without output.
 #include <catch2/catch.hpp>
 
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
 #include "cli_harness.hpp"
 #include "csef/study/sim_config.hpp"
 #include "hdf5_attribute.hpp"
@@ -104,4 +109,55 @@ TEST_CASE("A config whose every start lies in Omega is refused before anything i
                       "sim.ini: subject S1: every start is in Omega: f_e is zero and the trial "
                       "cannot test the field",
                       out);
+}
+
+TEST_CASE("The sensitivity sweep: its base point is the plain campaign, every point a row",
+          "[sim][cli]") {
+  const auto dir = test::scratch_dir("simulate_sensitivity");
+  const std::string config = tiny_config(dir, "[subject.S1]\nshoulder = 0.75, 0.05, 0.62\n[start.c]\nq = 0.1, 0.9, 0.4, 0.0\n");
+  const test::Run plain =
+      test::csef_run({"simulate", config, "--out", (dir / "plain").string(), "--no-figures"});
+  REQUIRE(plain.code == 0);
+  const test::Run sweep = test::csef_run(
+      {"simulate", config, "--out", (dir / "sweep").string(), "--no-figures", "--sensitivity"});
+  INFO(sweep.err);
+  REQUIRE(sweep.code == 0);
+  std::ifstream in(dir / "sweep/sensitivity.csv");
+  std::string line;
+  std::getline(in, line);
+  CHECK(line.rfind("parameter,value,base,subject,score_csef,score_ptp,reduction_pct", 0) == 0);
+  std::vector<std::string> rows;
+  while (std::getline(in, line)) rows.push_back(line);
+  // base, stiffness x2, intent time constant x2, intent, tau x2, timing: one subject each.
+  CHECK(rows.size() == 9);
+  REQUIRE(!rows.empty());
+  CHECK(rows.front().rfind("\"base\",config,1,S1 (right),", 0) == 0);
+  // The base point's reduction is the plain run's (its reductions table prints 2 decimals).
+  const auto split = [](const std::string& s, char sep) {
+    std::vector<std::string> out;
+    std::stringstream ss(s);
+    for (std::string c; std::getline(ss, c, sep);) out.push_back(c);
+    return out;
+  };
+  const std::vector<std::string> base = split(rows.front(), ',');
+  REQUIRE(base.size() >= 7);
+  const std::size_t at = plain.out.find("| S1 (right) |");
+  REQUIRE(at != std::string::npos);
+  const std::vector<std::string> printed =
+      split(plain.out.substr(at, plain.out.find('\n', at) - at), '|');
+  REQUIRE(printed.size() >= 5);  // "", subject, score CSEF, score PTP, reduction, ...
+  CHECK(std::stod(base[6]) == Approx(std::stod(printed[4])).margin(0.005 + 1e-9));
+  // tau 0.5 below guidance's 1.5 is RULA's optimum itself: Omega has no volume, refused.
+  bool refused = false;
+  for (const std::string& r : rows)
+    refused = refused || (r.rfind("\"tau (score)\",-0.500,0,all,", 0) == 0 &&
+                          r.find("Omega does not meet the grid") != std::string::npos);
+  CHECK(refused);
+  // Co-carrying has no sweep: one line, exit 2.
+  const test::Run co =
+      test::csef_run({"simulate", test::source_path("configs/sim_cocarrying.ini"), "--out",
+                      (dir / "co").string(), "--sensitivity"});
+  CHECK(co.code == 2);
+  CHECK(test::line_count(co.err) == 1);
+  CHECK(co.err.find("the sensitivity sweep runs guidance and drilling configs") != std::string::npos);
 }

@@ -12,31 +12,6 @@
 
 namespace csef::cli {
 namespace po = boost::program_options;
-namespace {
-// The coordinates in a row of a file with a header: the header's axis columns, in axis order
-// (the other cells, e.g. a status, are not read).
-Result<std::vector<double>> pick_columns(const std::string& line,
-                                         const std::vector<std::size_t>& columns) {
-  std::vector<std::string_view> cells;
-  for (std::string_view rest = line;;) {
-    const std::size_t comma = rest.find(',');
-    cells.push_back(rest.substr(0, comma));
-    if (comma == std::string_view::npos) break;
-    rest.remove_prefix(comma + 1);
-  }
-  std::vector<double> q;
-  for (std::size_t c : columns) {
-    if (c >= cells.size())
-      return make_error(std::to_string(cells.size()) + " columns, fewer than the header's");
-    Result<std::vector<double>> v = parse_coordinate_list(cells[c]);
-    if (!v || v->size() != 1)
-      return make_error("column " + std::to_string(c + 1) + ": '" + std::string(cells[c]) +
-                        "' is not a number");
-    q.push_back(v->front());
-  }
-  return q;
-}
-}  // namespace
 
 int run_query(const Args& args, std::istream& in, std::ostream& out, std::ostream& err) {
   po::options_description desc("options");
@@ -94,7 +69,7 @@ int run_query(const Args& args, std::istream& in, std::ostream& out, std::ostrea
       if ((columns = *h)) continue;
     }
     Result<std::vector<double>> q =
-        columns ? pick_columns(line, *columns) : parse_coordinate_list(line);
+        columns ? config::pick_columns(line, *columns) : parse_coordinate_list(line);
     if (!q)
       return err << "csef query: " << source << " line " << number << ": " << q.error() << "\n",
              kExitBadInput;

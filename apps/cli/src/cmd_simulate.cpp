@@ -15,7 +15,8 @@ int run_simulate(const Args& args, std::ostream& out, std::ostream& err) {
   desc.add_options()("config", po::value<std::string>()->required(),
                      "simulation config (configs/sim_*.ini)")(
       "out", po::value<std::string>()->required(), "output folder (created)")(
-      "no-figures", "write no PNG (no python3 needed)");
+      "no-figures", "write no PNG (no python3 needed)")(
+      "sensitivity", "run the sensitivity sweep instead (guidance, drilling; docs/simulation.md)");
   po::positional_options_description pos;
   pos.add("config", 1);
   ParsedCommand p = parse_command("simulate", args, desc, pos, "CONFIG.ini --out DIR", out, err);
@@ -27,6 +28,7 @@ int run_simulate(const Args& args, std::ostream& out, std::ostream& err) {
     return err << "csef simulate: " << name.error() << "\n", kExitBadInput;
   study::SimulationOptions options;
   options.figures = !p.vm.count("no-figures");
+  options.sensitivity = p.vm.count("sensitivity") != 0;
   Result<void> run = study::run_simulation(p.vm["config"].as<std::string>(),
                                            p.vm["out"].as<std::string>(), options, out);
   if (!run) {

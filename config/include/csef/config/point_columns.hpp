@@ -19,4 +19,10 @@ namespace csef::config {
 Result<std::optional<std::vector<std::size_t>>> header_columns(
     std::string_view line, const std::vector<std::string>& axes);
 
+/// The coordinates of a row of a file with a header: the cells at `columns` (header_columns'
+/// answer), in its order; the other cells (a status, a name) are not read. Errors: a row with
+/// fewer cells, or a cell that is not a number ("column 2: 'ok' is not a number").
+Result<std::vector<double>> pick_columns(std::string_view line,
+                                         const std::vector<std::size_t>& columns);
+
 }  // namespace csef::config

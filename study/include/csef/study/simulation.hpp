@@ -22,6 +22,8 @@ inline constexpr const char* kEveryStartInOmega =
 
 struct SimulationOptions {
   bool figures = true;  ///< draw sim_*.png (tools/plot_sim.py; python3 with matplotlib)
+  /// Run the sensitivity sweep (run_sensitivity_study) instead of the campaign.
+  bool sensitivity = false;
 };
 
 /// Reads the scenario config at `config_path` (guidance or drilling: SimConfig; cocarrying:
@@ -38,6 +40,17 @@ Result<void> run_simulation(const std::string& config_path, const std::filesyste
 /// reductions table are printed on `out`. Errors are one line naming the subject or trial.
 Result<void> run_single_arm_study(const SimConfig& config, const std::filesystem::path& dir,
                                   const SimulationOptions& options, std::ostream& out);
+
+/// Guidance or drilling: the sensitivity sweep (docs/simulation.md, "Sensitivity"). The
+/// whole campaign (CSEF and PTP, in memory: no logs) is rerun with one modelling choice
+/// changed at a time around the config's own: the follower's joint stiffness and intent time
+/// constant at half and twice the config's, what its intent follows (the swivel), tau 0.5
+/// below and above each subject's, and the other timing rule. Writes sensitivity.csv and
+/// sensitivity.md (per point and subject the mean scores, the reduction with its 95 %
+/// interval and Wilcoxon p, the share with f_e > 0; a refused point says why) and
+/// sensitivity.png (tools/plot_sensitivity.py). Errors: the config's own.
+Result<void> run_sensitivity_study(const SimConfig& config, const std::filesystem::path& dir,
+                                   const SimulationOptions& options, std::ostream& out);
 
 /// Co-carrying: every subject x object x start trial on two Pandas, CSEF (the bimanual
 /// planner) against PTP; as above, with one log per trial and method (groups left/ and
