@@ -1,6 +1,9 @@
 #!/usr/bin/env python3
 """The figures of `csef simulate`, from its CSV files:
 sim_scores.png      RULA surrogate of the executed human posture over time, per trial;
+sim_score_bands.png per subject, the mean +- sd over its trials of the surrogate against the
+                    time after the onset (the start delay removed), both methods, one common
+                    y axis;
 sim_rmse.png        RMSE between planned and executed human joints (mean +- sd per method);
 sim_hand_paths.png  3-D hand paths of every trial and method, in the frame the trial logs
                     name in their "frame" attribute: the robot base frame for guidance and
@@ -49,6 +52,36 @@ def main():
     axes.flat[0].legend(fontsize=8)
     fig.tight_layout()
     fig.savefig(os.path.join(out, "sim_scores.png"), dpi=110)
+    plt.close(fig)
+
+    # Score bands per subject: mean +- sd over the trials at the common sample times (every
+    # trial of a method logs the same ticks from its onset when the plans share a duration).
+    subject = np.array(series["subject"])
+    onset = series["time_after_onset"]
+    subjects = list(dict.fromkeys(series["subject"]))
+    fig, axes = plt.subplots(1, len(subjects), figsize=(4.0 * len(subjects), 3.2), sharey=True,
+                             squeeze=False)
+    for ax, s in zip(axes[0], subjects):
+        for m in methods:
+            curves = []
+            for name in dict.fromkeys(trial[(subject == s) & (method == m)]):
+                sel = (trial == name) & (method == m) & (onset >= -1e-9)
+                curves.append((onset[sel], series["surrogate"][sel]))
+            if not curves:
+                continue
+            n = min(len(c[0]) for c in curves)
+            x = curves[0][0][:n]
+            y = np.array([c[1][:n] for c in curves])
+            mean, sd = y.mean(axis=0), y.std(axis=0)
+            ax.plot(x, mean, **STYLE[m])
+            ax.fill_between(x, mean - sd, mean + sd, color=STYLE[m]["color"], alpha=0.2, lw=0)
+        ax.set_title("%s (%d curves per method: trials, or trial arms)" % (s, len(curves)),
+                     fontsize=9)
+        ax.set_xlabel("time after the onset (s)")
+    axes[0][0].set_ylabel("RULA surrogate (mean +- sd)")
+    axes[0][0].legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "sim_score_bands.png"), dpi=110)
     plt.close(fig)
 
     # RMSE bars.

@@ -195,7 +195,7 @@ Result<void> run_methods(const sim::CocarryingSpec& spec, const SubjectFields& s
         campaign.series << a.summary.name << "," << spec.subject << "," << sim::to_string(m) << ","
                         << log.time[k] << "," << log.surrogate[k] << "," << log.f_e[k] << ","
                         << log.hand[k].x() << "," << log.hand[k].y() << "," << log.hand[k].z()
-                        << "\n";
+                        << "," << log.time[k] - spec.start_delay << "\n";
       campaign.rows.push_back({a.summary, spec.subject, object.name, start.name,
                                i == 0 ? "left" : "right", r->d_task, r->max_planned_coupling_error,
                                r->max_executed_coupling_error, r->peak_object_force});
@@ -425,7 +425,8 @@ Result<void> run_cocarrying_study(const CocarryingConfig& c, const std::filesyst
   if (ec || !std::filesystem::is_directory(dir / "trials"))
     return make_error(dir.string() + ": cannot create the output folder");
   Campaign campaign;
-  campaign.series << "trial,subject,method,time,surrogate,f_e,hand_x,hand_y,hand_z\n";
+  campaign.series
+      << "trial,subject,method,time,surrogate,f_e,hand_x,hand_y,hand_z,time_after_onset\n";
   if (Result<void> r = run_trials(c, *prepared, dir, campaign, out); !r) return r;
   const std::vector<Row>& rows = campaign.rows;
   if (auto w = write_text_file((dir / "summary.csv").string(), summary_csv(rows)); !w) return w;

@@ -121,8 +121,8 @@ Result<void> run_methods(const SimConfig& c, const SubjectSetup& s, const sim::T
     for (std::size_t k = 0; k < log.ticks(); k += 20)
       campaign.series << spec.name << "," << spec.subject << "," << sim::to_string(m) << ","
                       << log.time[k] << "," << log.surrogate[k] << "," << log.f_e[k] << ","
-                      << log.hand[k].x() << "," << log.hand[k].y() << "," << log.hand[k].z()
-                      << "\n";
+                      << log.hand[k].x() << "," << log.hand[k].y() << "," << log.hand[k].z() << ","
+                      << log.time[k] - spec.start_delay << "\n";
     campaign.summaries.push_back(r->summary);
     out << spec.name << " " << sim::to_string(m) << ": plan " << r->summary.plan_status
         << ", mean RULA surrogate " << num(r->summary.mean_surrogate, 3) << ", peak force "
@@ -432,7 +432,8 @@ Result<void> run_single_arm_study(const SimConfig& c, const std::filesystem::pat
   if (ec || !std::filesystem::is_directory(dir / "trials"))
     return make_error(dir.string() + ": cannot create the output folder");
   Campaign campaign;
-  campaign.series << "trial,subject,method,time,surrogate,f_e,hand_x,hand_y,hand_z\n";
+  campaign.series
+      << "trial,subject,method,time,surrogate,f_e,hand_x,hand_y,hand_z,time_after_onset\n";
   if (Result<void> r = run_trials(c, *setups, dir, campaign, out); !r) return r;
   const std::vector<sim::TrialSummary>& summaries = campaign.summaries;
   if (auto w = write_text_file((dir / "summary.csv").string(), summary_csv(summaries)); !w)
