@@ -4,10 +4,12 @@ sim_scores.png      RULA surrogate of the executed human posture over time, per 
 sim_score_bands.png per subject, the mean +- sd over its trials of the surrogate against the
                     time after the onset (the start delay removed), both methods, one common
                     y axis;
-sim_rmse.png        RMSE between planned and executed human joints (mean +- sd per method);
-sim_hand_paths.png  3-D hand paths of every trial and method, in the frame the trial logs
-                    name in their "frame" attribute: the robot base frame for guidance and
-                    drilling, the world frame of the two Pandas for co-carrying;
+sim_rmse.png        RMSE between each method's planned and executed human joints, per subject
+                    (and arm) and joint, mean +- sd over the trials;
+sim_hand_paths.png  3-D hand paths of every trial and method, start and end marked, in the
+                    frame the trial logs name in their "frame" attribute: the robot base
+                    frame for guidance and drilling, the world frame of the two Pandas for
+                    co-carrying;
 sim_activation.png  mean muscle activation (static optimisation) of the paper's five muscles,
                     per subject (and arm) and method, mean +- sd over the trials.
 
@@ -84,20 +86,31 @@ def main():
     fig.savefig(os.path.join(out, "sim_score_bands.png"), dpi=110)
     plt.close(fig)
 
-    # RMSE bars.
-    fig, ax = plt.subplots(figsize=(6.4, 3.6))
+    # RMSE bars: per subject (and arm), per joint, per method; mean +- sd over the trials.
     sm = np.array(summary["method"])
+    group = np.array(summary["subject"], dtype=object)
+    if "arm" in summary:
+        group = np.array([f"{s} {a} arm" for s, a in zip(summary["subject"], summary["arm"])],
+                         dtype=object)
+    panels = list(dict.fromkeys(group))
+    fig, axes = plt.subplots(1, len(panels), figsize=(3.6 * len(panels), 3.4), squeeze=False,
+                             sharey=True)
     width = 0.76 / max(len(methods), 1)
-    for i, m in enumerate(methods):
-        sel = sm == m
-        mean = [np.mean(summary["rmse_q%d" % j][sel]) for j in range(1, 5)]
-        sd = [np.std(summary["rmse_q%d" % j][sel]) for j in range(1, 5)]
-        ax.bar(np.arange(4) + (i - (len(methods) - 1) / 2) * width, mean, width, yerr=sd, capsize=3,
-               color=STYLE[m]["color"], alpha=0.8, label=STYLE[m]["label"])
-    ax.set_xticks(range(4))
-    ax.set_xticklabels(["q1 abduction", "q2 flexion", "q3 rotation", "q4 elbow"])
-    ax.set_ylabel("RMSE planned vs executed (rad)")
-    ax.legend(fontsize=8)
+    for ax, g in zip(axes[0], panels):
+        for i, m in enumerate(methods):
+            sel = (sm == m) & (group == g)
+            if not sel.any():
+                continue
+            mean = [np.mean(summary["rmse_q%d" % j][sel]) for j in range(1, 5)]
+            sd = [np.std(summary["rmse_q%d" % j][sel]) for j in range(1, 5)]
+            ax.bar(np.arange(4) + (i - (len(methods) - 1) / 2) * width, mean, width, yerr=sd,
+                   capsize=3, color=STYLE[m]["color"], alpha=0.8, label=STYLE[m]["label"])
+        ax.set_xticks(range(4))
+        ax.set_xticklabels(["q1\nabduction", "q2\nflexion", "q3\nrotation", "q4\nelbow"],
+                           fontsize=8)
+        ax.set_title(g, fontsize=9)
+    axes[0][0].set_ylabel("RMSE, own plan vs executed (rad)")
+    axes[0][0].legend(fontsize=8)
     fig.tight_layout()
     fig.savefig(os.path.join(out, "sim_rmse.png"), dpi=110)
     plt.close(fig)
@@ -112,7 +125,15 @@ def main():
                 st = dict(STYLE[m])
                 if name != trials[0]:
                     st.pop("label")
-                ax.plot(series["hand_x"][sel], series["hand_y"][sel], series["hand_z"][sel], **st)
+                x, y, z = series["hand_x"][sel], series["hand_y"][sel], series["hand_z"][sel]
+                ax.plot(x, y, z, **st)
+                ax.scatter([x[0]], [y[0]], [z[0]], marker="o", s=14, color="tab:green",
+                           label="start" if name == trials[0] and m == methods[0] else None)
+                ax.scatter([x[-1]], [y[-1]], [z[-1]], marker="x", s=18, color=STYLE[m]["color"],
+                           label="end (target)" if name == trials[0] and m == methods[0] else None)
+    # The frame the logs name: co-carrying's world of the two Pandas, else the robot's base.
+    frame = "world frame of the two Pandas" if "arm" in summary else "robot base frame"
+    ax.set_title("hand paths, %s" % frame, fontsize=9)
     ax.set_xlabel("x (m)")
     ax.set_ylabel("y (m)")
     ax.set_zlabel("z (m)")
