@@ -9,6 +9,7 @@
 #include "bindings.hpp"
 #include "convert.hpp"
 #include "csef/config/bake_config.hpp"
+#include "csef/fields/model_limits.hpp"
 #include "csef/fields/rula_score.hpp"
 #include "csef/fields/rula_surrogate.hpp"
 
@@ -80,6 +81,11 @@ py::dict score(const py::handle& q, const py::object& subject_arg,
   sur["gradient"] = to_array({g.gradient.data(), g.gradient.data() + 4}, {4});
   d["surrogate"] = sur;
   d["arm"] = std::string(fields::to_string(side));
+  // RULA's tables grade any angle; a posture outside the subject's limits is flagged (the
+  // tool refuses it without --allow-outside-limits).
+  const Result<void> in = fields::check_within_limits(model.info(), qj, "q");
+  d["within_limits"] = in.ok();
+  d["limits_message"] = in.ok() ? py::object(py::none()) : py::object(py::str(in.error()));
   return d;
 }
 
@@ -96,7 +102,9 @@ void bind_rula(py::module_& m) {
         "the subject's first arm). Returns a dict: the discrete parts (upper_arm, lower_arm, "
         "wrist, wrist_twist, score_a, wrist_arm, score_b, neck_trunk_leg, score = the grand "
         "score 1-7, the +1 flags), the angles used (deg, m) and surrogate = {value (1..7), "
-        "upper_arm, lower_arm, score_a, gradient (4,) per rad}. Raises ValueError for a bad q "
+        "upper_arm, lower_arm, score_a, gradient (4,) per rad}, within_limits (False: q is "
+        "outside the subject's joint limits, graded anyway; `csef score` refuses it) and "
+        "limits_message (the joint and its limits, or None). Raises ValueError for a bad q "
         "or arm, csef.Error for a bad config.");
 }
 

@@ -313,6 +313,12 @@ TEST_CASE("csef score: worked postures and bad input") {
   CHECK(r.out.empty());
   CHECK(r.err.rfind("csef score: --q: joint 2 (q2) = 100 rad is outside its limits [", 0) == 0);
   CHECK(line_count(r.err) == 1);
+  CHECK(r.err.find("(--allow-outside-limits grades it)") != std::string::npos);
+  r = csef_run({"score", "--q", "0,100,0,0", "--allow-outside-limits"});
+  CHECK(r.code == 0);
+  CHECK(r.out.find("grand score") != std::string::npos);
+  CHECK(r.out.find("note      --q: joint 2 (q2) = 100 rad is outside its limits [") !=
+        std::string::npos);
   for (const auto& args : std::vector<std::vector<std::string>>{
            {"score"},
            {"score", "--q", "1,2,3"},

@@ -60,3 +60,17 @@ def test_left_arm_and_bad_input():
         csef.rula.score([0, 0, 0, 0], subject=str(SOURCE / "configs/paper_2dof.ini"))
     with pytest.raises(csef.Error, match="/nonexistent.ini: no such file"):
         csef.rula.score([0, 0, 0, 0], subject="/nonexistent.ini")
+
+
+def test_outside_the_joint_limits_is_flagged():
+    inside = csef.rula.score([0.0, 0.5, 0.0, 0.5])
+    assert inside["within_limits"] is True and inside["limits_message"] is None
+    r = csef.rula.score([0.0, 100.0, 0.0, 0.0])
+    assert r["within_limits"] is False
+    assert r["limits_message"].startswith("q: joint 2 (q2) = 100 rad is outside its limits [")
+    # The tool refuses the same posture, and grades it like Python when allowed to.
+    refused = subprocess.run([TOOL, "score", "--q", "0,100,0,0"], capture_output=True, text=True)
+    assert refused.returncode == 2
+    allowed = subprocess.run([TOOL, "score", "--q", "0,100,0,0", "--allow-outside-limits"],
+                             capture_output=True, text=True, check=True).stdout
+    assert int(re.search(r"grand score (\d)", allowed).group(1)) == r["score"]

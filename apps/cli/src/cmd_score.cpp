@@ -53,7 +53,8 @@ int run_score(const Args& args, std::ostream& out, std::ostream& err) {
       "q", po::value<std::string>()->required(), "posture q1,q2,q3,q4 in rad (pi/4 style allowed)")(
       "subject,s", po::value<std::string>(),
       "a bake config whose subject (segments, arm, limits) and [assessor] inputs to use")(
-      "arm", po::value<std::string>(), "right or left (default: the subject's first arm)");
+      "arm", po::value<std::string>(), "right or left (default: the subject's first arm)")(
+      "allow-outside-limits", "grade a posture outside the joint limits too (with a note)");
   po::positional_options_description pos;
   ParsedCommand p =
       parse_command("score", args, desc, pos, "--q a,b,c,d [--subject CONFIG]", out, err);
@@ -101,14 +102,18 @@ int run_score(const Args& args, std::ostream& out, std::ostream& err) {
   if (!limb) return err << "csef score: RULA scores the upper_limb4 model only\n", kExitBadInput;
   const fields::UpperLimb4& arm = *limb;
   const fields::UpperLimb4::Joints joints(q->data());
-  // RULA's tables grade any angle; a posture the subject cannot take has no grade to report.
-  if (Result<void> in = fields::check_within_limits(arm.info(), joints, "--q"); !in)
-    return err << "csef score: " << in.error() << "\n", kExitBadInput;
+  // RULA's tables grade any angle; a posture the subject cannot take has no grade to report,
+  // unless asked for.
+  Result<void> in = fields::check_within_limits(arm.info(), joints, "--q");
+  if (!in && !p.vm.count("allow-outside-limits"))
+    return err << "csef score: " << in.error() << " (--allow-outside-limits grades it)\n",
+           kExitBadInput;
   Result<fields::RulaScore> s = fields::rula_score(arm, joints, options);
   Result<fields::RulaSurrogate> g = fields::rula_surrogate(arm, joints, options);
   if (!s) return err << "csef score: " << s.error() << "\n", kExitBadInput;
   if (!g) return err << "csef score: " << g.error() << "\n", kExitBadInput;
   print_score(arm, joints, side, *s, *g, out);
+  if (!in) out << "note      " << in.error() << ": graded anyway (--allow-outside-limits)\n";
   return kExitOk;
 }
 
