@@ -161,3 +161,29 @@ TEST_CASE("The sensitivity sweep: its base point is the plain campaign, every po
   CHECK(test::line_count(co.err) == 1);
   CHECK(co.err.find("the sensitivity sweep runs guidance and drilling configs") != std::string::npos);
 }
+
+TEST_CASE("--trials sets drilling's seeded workpieces and is refused where trials repeat",
+          "[sim][cli]") {
+  const auto dir = test::scratch_dir("simulate_trials");
+  const std::string drilling = test::write_text(
+      dir / "drill.ini", "[simulation]\nscenario = drilling\ngrid_points = 9\n[subject.S1]\nfield = " +
+                             test::source_path("configs/s1_drilling.ini") +
+                             "\nshoulder = 0.75, 0.05, 0.62\n[start.a]\nq = 0.4, 0.6, 0.2, -0.2\n");
+  const test::Run r = test::csef_run({"simulate", drilling, "--out", (dir / "out").string(),
+                                      "--no-figures", "--trials", "2"});
+  INFO(r.err);
+  REQUIRE(r.code == 0);
+  std::ifstream csv(dir / "out/summary.csv");
+  std::stringstream text;
+  text << csv.rdbuf();
+  CHECK(test::line_count(text.str()) == 1 + 2 * 2);  // header + 2 workpieces x 2 methods
+  CHECK(std::filesystem::exists(dir / "out/trials/S1_a_w2_ptp.h5"));
+  CHECK_FALSE(std::filesystem::exists(dir / "out/trials/S1_a_w3_ptp.h5"));
+  const auto out = dir / "refused";
+  test::check_refused(test::csef_run({"simulate", tiny_config(dir), "--out", out.string(),
+                                      "--trials", "5"}),
+                      "--trials: guidance trials are deterministic", out);
+  test::check_refused(
+      test::csef_run({"simulate", drilling, "--out", out.string(), "--trials", "0"}),
+      "csef simulate: --trials: '0' is out of range", out);
+}

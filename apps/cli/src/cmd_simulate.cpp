@@ -16,7 +16,8 @@ int run_simulate(const Args& args, std::ostream& out, std::ostream& err) {
                      "simulation config (configs/sim_*.ini)")(
       "out", po::value<std::string>()->required(), "output folder (created)")(
       "no-figures", "write no PNG (no python3 needed)")(
-      "sensitivity", "run the sensitivity sweep instead (guidance, drilling; docs/simulation.md)");
+      "sensitivity", "run the sensitivity sweep instead (guidance, drilling; docs/simulation.md)")(
+      "trials", po::value<std::string>(), "drilling: seeded workpieces per subject and start");
   po::positional_options_description pos;
   pos.add("config", 1);
   ParsedCommand p = parse_command("simulate", args, desc, pos, "CONFIG.ini --out DIR", out, err);
@@ -29,6 +30,11 @@ int run_simulate(const Args& args, std::ostream& out, std::ostream& err) {
   study::SimulationOptions options;
   options.figures = !p.vm.count("no-figures");
   options.sensitivity = p.vm.count("sensitivity") != 0;
+  if (p.vm.count("trials")) {
+    Result<long long> n = parse_integer(p.vm["trials"].as<std::string>(), 1, 1000);
+    if (!n) return err << "csef simulate: --trials: " << n.error() << "\n", kExitBadInput;
+    options.trials = static_cast<int>(*n);
+  }
   Result<void> run = study::run_simulation(p.vm["config"].as<std::string>(),
                                            p.vm["out"].as<std::string>(), options, out);
   if (!run) {

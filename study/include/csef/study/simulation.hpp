@@ -24,6 +24,10 @@ struct SimulationOptions {
   bool figures = true;  ///< draw sim_*.png (tools/plot_sim.py; python3 with matplotlib)
   /// Run the sensitivity sweep (run_sensitivity_study) instead of the campaign.
   bool sensitivity = false;
+  /// Trials per subject and start (0: the config's). Drilling only: its seeded workpiece
+  /// positions (drilling.workpieces, the paper's 3 by default) are the trials' variation;
+  /// guidance and co-carrying trials are deterministic, so more of them would repeat.
+  int trials = 0;
 };
 
 /// Reads the scenario config at `config_path` (guidance or drilling: SimConfig; cocarrying:
