@@ -91,7 +91,8 @@ Result<void> bake_fields(const CocarryingSubject& subject, int grid_points, Subj
   bo.quiet = true;
   // Baked in memory straight to the runtime grids (no file image in between).
   Result<std::vector<baker::CsefArmBake>> baked = baker::bake_csef_job(job, bo);
-  if (!baked) return make_error(subject.field.path + ": " + baked.error());
+  // The bake's errors name the config already.
+  if (!baked) return make_error(baked.error());
   for (const baker::CsefArmBake& p : *baked) {
     Result<runtime::AnyGrid> any = baker::to_runtime_grid(p.field);
     if (!any) return make_error(subject.field.path + ": " + any.error());

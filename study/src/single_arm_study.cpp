@@ -49,7 +49,8 @@ Result<SubjectSetup> setup_subject(const SimConfig& c, const SimSubject& subject
   bo.quiet = true;
   // Baked in memory straight to the runtime grid (no file image in between).
   Result<std::vector<baker::CsefArmBake>> baked = baker::bake_csef_job(job, bo);
-  if (!baked) return make_error(subject.field.path + ": " + baked.error());
+  // The bake's errors name the config already.
+  if (!baked) return make_error(baked.error());
   Result<runtime::AnyGrid> any = baker::to_runtime_grid(baked->front().field);
   if (!any) return make_error(subject.field.path + ": " + any.error());
   SubjectSetup s;
