@@ -162,7 +162,7 @@ TEST_CASE("The sensitivity sweep: its base point is the plain campaign, every po
   CHECK(co.err.find("the sensitivity sweep runs guidance and drilling configs") != std::string::npos);
 }
 
-TEST_CASE("--trials sets drilling's seeded workpieces and is refused where trials repeat",
+TEST_CASE("simulate --trials sets drilling's seeded workpieces and is refused where trials repeat",
           "[sim][cli]") {
   const auto dir = test::scratch_dir("simulate_trials");
   const std::string drilling = test::write_text(
