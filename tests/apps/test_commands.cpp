@@ -172,8 +172,9 @@ TEST_CASE("query: a header line picks the field's axis columns, so the tool's ow
   CHECK(r.err == "csef query: stdin line 2: column 2: 'ok' is not a number\n");
 }
 
-TEST_CASE("--help everywhere") {
-  for (const char* cmd : {"bake", "inspect", "query", "verify"}) {
+TEST_CASE("help: every command prints its usage with --help") {
+  for (const char* cmd : {"bake", "inspect", "query", "verify", "slice", "score", "plan",
+                          "experiment", "simulate"}) {
     auto r = csef_run({cmd, "--help"});
     CHECK(r.code == 0);
     CHECK(r.out.find(std::string("usage: csef ") + cmd) != std::string::npos);
