@@ -15,6 +15,7 @@
 #include "csef/fields/rula_optimum.hpp"
 #include "csef/sim/arm26_muscles.hpp"
 #include "csef/study/number_text.hpp"
+#include "csef/study/paired_comparison.hpp"
 #include "csef/study/path_output.hpp"
 #include "csef/study/simulation.hpp"
 #include "csef/study/statistics.hpp"
@@ -292,10 +293,28 @@ Statistics statistics(const std::vector<Row>& rows) {
 }
 
 // The reductions per subject and arm, ours and the paper's (Markdown rows).
-std::string reductions_table(Statistics& st) {
+// The paired comparison of the score, PTP - CSEF, over one subject's and arm's trials (paired
+// by trial: the same object and start).
+Result<PairedComparison> paired_score(const std::vector<Row>& rows, const std::string& subject,
+                                      const std::string& arm) {
+  std::map<std::string, std::pair<double, double>> pairs;  // trial -> (PTP, CSEF)
+  std::map<std::string, int> seen;
+  for (const Row& w : rows) {
+    if (w.subject != subject || w.arm != arm) continue;
+    auto& p = pairs[w.s.name];
+    (w.s.method == sim::Method::Ptp ? p.first : p.second) = w.s.mean_surrogate;
+    ++seen[w.s.name];
+  }
+  std::vector<double> ptp, csef;
+  for (const auto& [trial, p] : pairs)
+    if (seen[trial] == 2) ptp.push_back(p.first), csef.push_back(p.second);
+  return compare_paired(ptp, csef);
+}
+
+std::string reductions_table(Statistics& st, const std::vector<Row>& rows) {
   std::ostringstream red;
-  red << "\n| subject | arm | reduction, ours (%) | reduction, paper (%) |\n| --- | --- | --- | "
-         "--- |\n";
+  red << "\n| subject | arm | reduction, ours (%) | 95 % CI (%) | Wilcoxon p | reduction, paper "
+         "(%) |\n| --- | --- | --- | --- | --- | --- |\n";
   for (const std::string& subj : st.subjects) {
     const PaperRow* paper = paper_row(subj);
     for (int a = 0; a < 2; ++a) {
@@ -304,6 +323,13 @@ std::string reductions_table(Statistics& st) {
       const double y = st.cell(subj, arm, sim::Method::Ptp)["score"].mean();
       red << "| " << subj << " | " << arm << " | " << num(y > 0 ? 100.0 * (y - x) / y : 0.0, 2)
           << " | ";
+      // The interval of the paired differences PTP - CSEF over PTP's mean, as a reduction.
+      Result<PairedComparison> c = paired_score(rows, subj, arm);
+      if (c && c->ci_defined && y > 0)
+        red << "[" << num(100.0 * c->ci_low / y, 2) << ", " << num(100.0 * c->ci_high / y, 2)
+            << "] | " << num(c->p_value, 3) << " | ";
+      else
+        red << "- | - | ";
       if (paper)
         red << num(100.0 * (paper->ptp[a][0] - paper->csef[a][0]) / paper->ptp[a][0], 2);
       else
@@ -319,9 +345,11 @@ std::pair<std::string, std::string> table2(Statistics& st, std::size_t per_cell)
   std::ostringstream md, csv;
   md << "# Co-carrying: average ergonomic score (mean +- sd)\n\n"
      << "As the paper's Table II: per subject, method and arm, over the " << per_cell
-     << " object x start trials. Score: the time average over the motion of the continuous "
-        "RULA surrogate of the executed arm posture. Reduction = (PTP - CSEF) / PTP of the "
-        "means.\n\n"
+     << " object x start trials. Score: the time average over the scored window (the onset, the "
+        "motion and the hold) of the continuous RULA surrogate of the executed arm posture, with "
+        "the assessor inputs of the subject's fields. Reduction = (PTP - CSEF) / PTP of the "
+        "means, with the 95 % t interval of the paired differences (trials paired by object "
+        "and start) and the two-sided Wilcoxon signed-rank p.\n\n"
      << "| subject | method | left, ours | right, ours | left, paper | right, paper |\n"
      << "| --- | --- | --- | --- | --- | --- |\n";
   csv << "subject,method,arm,mean,sd,n,paper_mean,paper_sd\n";
@@ -435,7 +463,7 @@ Result<void> run_cocarrying_study(const CocarryingConfig& c, const std::filesyst
 
   Statistics st = statistics(rows);
   const std::size_t per_cell = rows.empty() ? 0 : rows.size() / (4 * st.subjects.size());
-  const std::string red = reductions_table(st);
+  const std::string red = reductions_table(st, rows);
   const auto [t2md, t2csv] = table2(st, per_cell);
   if (auto w = write_text_file((dir / "table2.md").string(), t2md + red); !w) return w;
   if (auto w = write_text_file((dir / "table2.csv").string(), t2csv); !w) return w;

@@ -116,6 +116,9 @@ TEST_CASE("csef simulate runs a one-trial co-carrying scenario", "[sim][cli][coc
   CHECK(t2text.str().find("S1,csef,left") != std::string::npos);
   CHECK(std::filesystem::exists(dir / "out/table2.md"));
   CHECK(r.out.find("reduction, paper") != std::string::npos);
+  // One trial per arm: no interval can be given, and the table says so.
+  CHECK(r.out.find("| reduction, ours (%) | 95 % CI (%) | Wilcoxon p |") != std::string::npos);
+  CHECK(r.out.find(" | - | - | ") != std::string::npos);
 }
 
 TEST_CASE("Shipped co-carrying config parses", "[sim][cli][cocarrying]") {
