@@ -48,16 +48,21 @@ py::dict table1(const py::object& config_arg, const py::object& out_arg,
 }
 
 #ifdef CSEF_HAVE_SIM
-std::string simulate(const py::object& config_arg, const py::object& out_arg, bool figures) {
+std::string simulate(const py::object& config_arg, const py::object& out_arg, bool figures,
+                     bool sensitivity, const std::optional<int>& trials) {
   const std::string config_path = to_path(config_arg, "config");
   const std::string out = to_path(out_arg, "out");
   check(formats::check_output_name("out", out, formats::OutputName::Folder));
+  if (trials && (*trials < 1 || *trials > 1000))
+    throw py::value_error("trials " + std::to_string(*trials) + ": must be in 1..1000");
   std::ostringstream lines;
   Result<void> run = make_error("not run");
   {
     py::gil_scoped_release unlocked;
     study::SimulationOptions options;
     options.figures = figures;
+    options.sensitivity = sensitivity;
+    options.trials = trials.value_or(0);
     run = study::run_simulation(config_path, out, options, lines);
   }
   check(run);
@@ -79,10 +84,14 @@ void bind_study(py::module_& m) {
         "random_seconds (s), files}. Raises csef.Error with the tool's one-line message.");
 #ifdef CSEF_HAVE_SIM
   s.def("simulate", &simulate, py::arg("config"), py::arg("out"), py::arg("figures") = true,
+        py::kw_only(), py::arg("sensitivity") = false, py::arg("trials") = py::none(),
         "Runs every trial of a scenario config (configs/sim_*.ini: guidance, drilling, "
         "cocarrying) into the folder out (trials/*.h5, summary.md, summary.csv, series.csv, "
-        "figures), as `csef simulate` does, and returns the lines the tool prints. Raises "
-        "csef.Error with the tool's one-line message.");
+        "figures), as `csef simulate` does, and returns the lines the tool prints. "
+        "sensitivity=True runs the sensitivity sweep instead (guidance, drilling: "
+        "sensitivity.csv, .md, .png; as --sensitivity); trials=N sets drilling's seeded "
+        "workpieces per subject and start (as --trials). Raises csef.Error with the tool's "
+        "one-line message, ValueError for trials outside 1..1000.");
 #endif
 }
 

@@ -100,3 +100,20 @@ def test_simulate_prints_and_writes_what_the_tool_does(tmp_path):
         bad = tmp_path / "bad.ini"
         bad.write_text("[simulation]\nscenario = guidance\n[start.a]\nq = 0, 0, 0, 0\n")
         csef.study.simulate(str(bad), str(tmp_path / "bad"), figures=False)
+
+
+@pytest.mark.skipif(not hasattr(csef.study, "simulate"), reason="built without csef::sim")
+def test_simulate_sensitivity_and_trials_as_the_tool(tmp_path):
+    config = tmp_path / "sim.ini"
+    config.write_text("[simulation]\nscenario = guidance\ngrid_points = 9\n[subject.S1]\n"
+                      f"field = {SOURCE / 'configs/s1_guidance.ini'}\n"
+                      "[start.a]\nq = 0.4, 0.6, 0.2, -0.2\n")
+    csef.study.simulate(str(config), str(tmp_path / "py"), figures=False, sensitivity=True)
+    tool("simulate", str(config), "--out", str(tmp_path / "cli"), "--no-figures",
+         "--sensitivity")
+    assert (tmp_path / "py" / "sensitivity.csv").read_text() == \
+        (tmp_path / "cli" / "sensitivity.csv").read_text()
+    with pytest.raises(csef.Error, match="guidance trials are deterministic"):
+        csef.study.simulate(str(config), str(tmp_path / "t"), figures=False, trials=2)
+    with pytest.raises(ValueError, match="trials 0: must be in 1..1000"):
+        csef.study.simulate(str(config), str(tmp_path / "t"), figures=False, trials=0)
