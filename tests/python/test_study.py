@@ -80,12 +80,18 @@ def test_table1_bad_input(tmp_path):
     assert blocker.read_text() == "x"
 
 
-@pytest.mark.skipif(not hasattr(csef.study, "simulate"), reason="built without csef::sim")
-def test_simulate_prints_and_writes_what_the_tool_does(tmp_path):
+def guidance_config(tmp_path):
+    """A one-subject, one-start guidance config on a coarse grid (seconds to run)."""
     config = tmp_path / "sim.ini"
     config.write_text("[simulation]\nscenario = guidance\ngrid_points = 9\n[subject.S1]\n"
                       f"field = {SOURCE / 'configs/s1_guidance.ini'}\n"
                       "[start.a]\nq = 0.4, 0.6, 0.2, -0.2\n")
+    return config
+
+
+@pytest.mark.skipif(not hasattr(csef.study, "simulate"), reason="built without csef::sim")
+def test_simulate_prints_and_writes_what_the_tool_does(tmp_path):
+    config = guidance_config(tmp_path)
     lines = csef.study.simulate(str(config), str(tmp_path / "py"), figures=False)
     printed = tool("simulate", str(config), "--out", str(tmp_path / "cli"), "--no-figures")
     assert lines.replace(str(tmp_path / "py"), "D") == printed.replace(str(tmp_path / "cli"), "D")
@@ -104,10 +110,7 @@ def test_simulate_prints_and_writes_what_the_tool_does(tmp_path):
 
 @pytest.mark.skipif(not hasattr(csef.study, "simulate"), reason="built without csef::sim")
 def test_simulate_sensitivity_and_trials_as_the_tool(tmp_path):
-    config = tmp_path / "sim.ini"
-    config.write_text("[simulation]\nscenario = guidance\ngrid_points = 9\n[subject.S1]\n"
-                      f"field = {SOURCE / 'configs/s1_guidance.ini'}\n"
-                      "[start.a]\nq = 0.4, 0.6, 0.2, -0.2\n")
+    config = guidance_config(tmp_path)
     csef.study.simulate(str(config), str(tmp_path / "py"), figures=False, sensitivity=True)
     tool("simulate", str(config), "--out", str(tmp_path / "cli"), "--no-figures",
          "--sensitivity")
