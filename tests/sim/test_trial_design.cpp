@@ -43,8 +43,8 @@ TEST_CASE("Trial design: each timing rule rescales the plans uniformly", "[sim][
   d.peak_hand_speed = 0.2;
   t = sim::plan_timing(paths, d);
   const double peak_a = 15.0 * 0.3 / (8.0 * 1.2);
-  CHECK(t.scale == Approx(peak_a / 0.2).epsilon(1e-5));  // sampled: 2000 points
-  CHECK(t.duration == Approx(1.2 * peak_a / 0.2).epsilon(1e-5));
+  CHECK(t.scale == Approx(peak_a / 0.2).epsilon(1e-6));  // sampled: 2000 points, ~3e-7
+  CHECK(t.duration == Approx(1.2 * peak_a / 0.2).epsilon(1e-6));
   // Planner: unchanged.
   d.timing = sim::Timing::Planner;
   t = sim::plan_timing(paths, d);
