@@ -128,6 +128,10 @@ endif()
 if(CSEF_BUILD_PLANNER)
   add_subdirectory(planner)
 endif()
+# Recorded motion in (BVH, OpenSim .mot/.sto), for the assessment of the study and its fuzz target.
+if(CSEF_BUILD_FIELDS AND CSEF_BUILD_FORMATS)
+  add_subdirectory(motion)
+endif()
 # Bake configs (INI) for the tool, the Python module and the config fuzz targets.
 if(CSEF_BUILD_STUDY OR (CSEF_BUILD_FUZZ AND CSEF_BUILD_BAKER AND CSEF_BUILD_FORMATS))
   add_subdirectory(config)

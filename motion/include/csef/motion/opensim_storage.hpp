@@ -1,0 +1,25 @@
+// OpenSim's joint-angle files (.mot motion, .sto storage): a header ending in `endheader`
+// (keys such as inDegrees=yes, nRows, nColumns), a tab-separated column-name line starting
+// with `time`, then one row per frame. The shoulder and elbow coordinates of a known OpenSim
+// arm model (docs/motion.md, "OpenSim coordinates") become each arm's humerus orientation and
+// elbow flexion (recording.hpp) through that model's own joint axes.
+#pragma once
+
+#include <string>
+#include <string_view>
+
+#include "csef/motion/recording.hpp"
+#include "csef/runtime/result.hpp"
+
+namespace csef::motion {
+
+/// The recording in `text`, a .mot or .sto file's whole content; `format` is "mot" or "sto"
+/// (recorded in Recording::format). `name` names the input in errors (a path). Errors are one
+/// line "<name>: <what>" (with "line N" where a line is at fault): no `endheader`, no `time`
+/// column, a row with the wrong number of values, a value that is not a finite number, time
+/// not strictly increasing, nRows/nColumns that disagree with the table or exceed kMaxFrames,
+/// inDegrees neither yes nor no, no coordinate set of a known arm model.
+Result<Recording> read_opensim_storage(std::string_view text, std::string_view format,
+                                       const std::string& name);
+
+}  // namespace csef::motion
