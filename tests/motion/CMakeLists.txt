@@ -1,4 +1,4 @@
 # csef::motion: the mapping to the model's joints and the recording readers.
 csef_add_test(motion_tests
-  SOURCES test_model_joints.cpp
-  LIBS csef::motion)
+  SOURCES test_model_joints.cpp test_bvh.cpp
+  LIBS csef::motion csef_test_support)
