@@ -1,4 +1,4 @@
 # csef::motion: the mapping to the model's joints and the recording readers.
 csef_add_test(motion_tests
-  SOURCES test_model_joints.cpp
+  SOURCES test_model_joints.cpp test_opensim_storage.cpp
   LIBS csef::motion)
