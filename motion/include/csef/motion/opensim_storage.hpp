@@ -14,11 +14,15 @@
 namespace csef::motion {
 
 /// The recording in `text`, a .mot or .sto file's whole content; `format` is "mot" or "sto"
-/// (recorded in Recording::format). `name` names the input in errors (a path). Errors are one
-/// line "<name>: <what>" (with "line N" where a line is at fault): no `endheader`, no `time`
-/// column, a row with the wrong number of values, a value that is not a finite number, time
-/// not strictly increasing, nRows/nColumns that disagree with the table or exceed kMaxFrames,
-/// inDegrees neither yes nor no, no coordinate set of a known arm model.
+/// (recorded in Recording::format). `name` names the input in errors (a path). Angles are in
+/// degrees when the header says inDegrees=yes, in radians when it says no or says nothing
+/// (OpenSim's default; Recording::notes then says so). Fields are separated by tabs or spaces.
+/// Errors are one line "<name>: <what>" (with "line N" where a line is at fault): empty input,
+/// no `endheader`, no column-name line or a first column that is not `time`, a row with the
+/// wrong number of values, a value that is not a finite number, time not strictly increasing,
+/// nRows/nColumns that are not counts, disagree with the table or exceed kMaxFrames, inDegrees
+/// neither yes nor no, no coordinate set of a known arm model (naming the sets' columns), a
+/// format other than mot or sto, a text above kMaxRecordingBytes.
 Result<Recording> read_opensim_storage(std::string_view text, std::string_view format,
                                        const std::string& name);
 
