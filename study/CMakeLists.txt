@@ -7,8 +7,8 @@
 csef_add_library(study
   SOURCES src/experiment_config.cpp src/plan_session.cpp src/path_output.cpp
           src/figure_script.cpp src/hdf5_image.cpp src/output_folder.cpp src/table1.cpp
-          src/paired_comparison.cpp
-  PUBLIC csef::planner csef::metadata csef::config csef::baker csef::formats csef::fields
+          src/paired_comparison.cpp src/assessment.cpp src/assessment_files.cpp
+  PUBLIC csef::motion csef::planner csef::metadata csef::config csef::baker csef::formats csef::fields
          csef::runtime
   PRIVATE ${HDF5_HL_LIBRARIES} ${HDF5_C_LIBRARIES})
 target_include_directories(csef_study SYSTEM PRIVATE ${HDF5_INCLUDE_DIRS})

@@ -11,10 +11,15 @@
 #include <Eigen/Geometry>
 
 #include "csef/fields/numbers.hpp"
+#include "text_scan.hpp"
 
 namespace csef::motion {
 namespace {
 using fields::kPi;
+using text::iequals;
+using text::quoted;
+using text::trim;
+bool parse_number(std::string_view s, double& out) noexcept { return text::parse_finite(s, out); }
 constexpr double kDegree = kPi / 180.0;
 // Deepest hierarchy and most joints read: exporters write tens of joints a few levels deep;
 // the bounds keep a hostile file from exhausting the stack or the memory.
@@ -43,19 +48,6 @@ struct Token {
 
 std::string at_line(int line) { return "line " + std::to_string(line) + ": "; }
 
-bool parse_number(std::string_view s, double& out) {
-  if (!s.empty() && s.front() == '+') s.remove_prefix(1);
-  const auto r = std::from_chars(s.data(), s.data() + s.size(), out);
-  return r.ec == std::errc() && r.ptr == s.data() + s.size() && std::isfinite(out);
-}
-
-std::string quoted(std::string_view s) {
-  std::string out = "'";
-  for (char c : s.substr(0, 64)) out += std::isprint(static_cast<unsigned char>(c)) ? c : '?';
-  if (s.size() > 64) out += "...";
-  return out + "'";
-}
-
 // The hierarchy's tokens with their lines, up to (not including) MOTION; `rest` is where the
 // MOTION section starts in the text.
 class Lexer {
@@ -82,13 +74,6 @@ class Lexer {
   std::size_t pos_ = 0;
   int line_ = 1;
 };
-
-bool iequals(std::string_view a, std::string_view b) {
-  return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](char x, char y) {
-           return std::tolower(static_cast<unsigned char>(x)) ==
-                  std::tolower(static_cast<unsigned char>(y));
-         });
-}
 
 bool channel_of(std::string_view s, Channel& c) {
   static constexpr std::array<std::pair<std::string_view, Channel>, 6> names = {{
@@ -215,12 +200,6 @@ class HierarchyParser {
 };
 
 // ---- MOTION: Frames, Frame Time, then one line of values per frame.
-
-std::string_view trim(std::string_view s) {
-  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.front()))) s.remove_prefix(1);
-  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) s.remove_suffix(1);
-  return s;
-}
 
 // The lines of `text` from `pos` on, each with its number.
 class Lines {

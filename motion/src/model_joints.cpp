@@ -8,10 +8,11 @@
 #include <Eigen/LU>
 
 #include "csef/fields/model_limits.hpp"
+#include "csef/fields/numbers.hpp"
 
 namespace csef::motion {
 namespace {
-constexpr double kPi = 3.14159265358979323846;
+using fields::kPi;
 
 // How far x lies outside [lo, hi] (0 inside).
 double outside(double x, double lo, double hi) noexcept {

@@ -12,9 +12,14 @@
 
 #include <Eigen/Geometry>
 
+#include "csef/fields/numbers.hpp"
+#include "text_scan.hpp"
+
 namespace csef::motion {
 namespace {
-constexpr double kPi = 3.14159265358979323846;
+using fields::kPi;
+using text::quoted;
+using text::trim;
 
 // Axes. OpenSim's ground and thorax/torso frames: X forward, Y up, Z to the right. The model's
 // body frame (docs/conventions.md section 2): x forward, y left, z up. So a vector v in OpenSim's
@@ -91,13 +96,6 @@ Eigen::Matrix3d opensim_rotation(Set s, fields::Side side, const std::array<doub
   return Eigen::Matrix3d::Identity();
 }
 
-std::string_view trim(std::string_view s) noexcept {
-  const auto ws = [](char ch) { return ch == ' ' || ch == '\t' || ch == '\r' || ch == '\v' || ch == '\f'; };
-  while (!s.empty() && ws(s.front())) s.remove_prefix(1);
-  while (!s.empty() && ws(s.back())) s.remove_suffix(1);
-  return s;
-}
-
 // Whitespace-separated fields (tabs or spaces), at most `limit` + 1 kept (the caller reports
 // a count above `limit` without storing the rest).
 std::size_t split(std::string_view line, std::vector<std::string_view>& out, std::size_t limit) {
@@ -127,26 +125,6 @@ bool parse_count(std::string_view s, std::uint64_t& v) noexcept {
   if (s.empty()) return false;
   const auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
   return ec == std::errc() && p == s.data() + s.size();
-}
-
-bool equals_ignoring_case(std::string_view a, std::string_view b) noexcept {
-  if (a.size() != b.size()) return false;
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    char x = a[i], y = b[i];
-    if (x >= 'A' && x <= 'Z') x = static_cast<char>(x - 'A' + 'a');
-    if (y >= 'A' && y <= 'Z') y = static_cast<char>(y - 'A' + 'a');
-    if (x != y) return false;
-  }
-  return true;
-}
-
-std::string quoted(std::string_view s) {
-  // At most 40 bytes of a bad field, non-printing bytes as '?': one short line whatever the input.
-  std::string out = "'";
-  for (std::size_t i = 0; i < s.size() && i < 40; ++i)
-    out += (s[i] >= 0x20 && s[i] < 0x7f) ? s[i] : '?';
-  if (s.size() > 40) out += "...";
-  return out + "'";
 }
 
 std::string known_sets() {
@@ -200,7 +178,7 @@ Result<Recording> read_opensim_storage(std::string_view text, std::string_view f
       key = t.substr(0, sp);
       value = trim(t.substr(sp + 1));
     }
-    if (equals_ignoring_case(key, "inDegrees")) {
+    if (text::iequals(key, "inDegrees")) {
       if (value == "yes" || value == "Yes" || value == "YES") {
         in_degrees = true;
       } else if (value == "no" || value == "No" || value == "NO") {
@@ -209,13 +187,13 @@ Result<Recording> read_opensim_storage(std::string_view text, std::string_view f
         return fail_at(line_no, "inDegrees is " + quoted(value) + ", neither yes nor no");
       }
       have_degrees = true;
-    } else if (equals_ignoring_case(key, "nRows") || equals_ignoring_case(key, "datarows")) {
+    } else if (text::iequals(key, "nRows") || text::iequals(key, "datarows")) {
       if (!parse_count(value, n_rows)) return fail_at(line_no, "nRows " + quoted(value) + " is not a count");
       if (n_rows > kMaxFrames)
         return fail_at(line_no, "nRows " + std::to_string(n_rows) + " exceeds the limit of " +
                                     std::to_string(kMaxFrames) + " frames");
       have_rows = true;
-    } else if (equals_ignoring_case(key, "nColumns") || equals_ignoring_case(key, "datacolumns")) {
+    } else if (text::iequals(key, "nColumns") || text::iequals(key, "datacolumns")) {
       if (!parse_count(value, n_columns))
         return fail_at(line_no, "nColumns " + quoted(value) + " is not a count");
       have_columns = true;
