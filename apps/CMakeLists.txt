@@ -8,6 +8,7 @@ add_library(csef_cli STATIC
   cli/src/cmd_verify.cpp
   cli/src/cmd_slice.cpp
   cli/src/cmd_score.cpp
+  cli/src/cmd_assess.cpp
   cli/src/run_main.cpp
   cli/src/cmd_plan.cpp
   cli/src/cmd_experiment.cpp)

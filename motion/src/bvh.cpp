@@ -353,6 +353,25 @@ int common_ancestor(const std::vector<Joint>& joints, int a, int b) {
 
 }  // namespace
 
+Result<void> set_joint_name(BvhJointNames& names, std::string_view assignment) {
+  const std::size_t eq = assignment.find('=');
+  if (eq == std::string_view::npos)
+    return make_error(quoted(assignment) + ": expected KEY=NAME, e.g. right_upper_arm=RightArm");
+  const std::string_view key = trim(assignment.substr(0, eq)), value = trim(assignment.substr(eq + 1));
+  std::string* slots[6] = {&names.right_upper_arm, &names.right_forearm, &names.right_hand,
+                           &names.left_upper_arm,  &names.left_forearm,  &names.left_hand};
+  std::string keys;
+  for (int k = 0; k < 6; ++k) {
+    const std::string name = std::string(k < 3 ? "right_" : "left_") + kPartKeys[k % 3];
+    keys += (k ? ", " : "") + name;
+    if (key != name) continue;
+    if (value.empty()) return make_error(quoted(assignment) + ": an empty joint name");
+    *slots[k] = std::string(value);
+    return {};
+  }
+  return make_error(quoted(assignment) + ": unknown joint " + quoted(key) + " (" + keys + ")");
+}
+
 Result<Recording> read_bvh(std::string_view text, const std::string& name,
                            const BvhJointNames& given) {
   auto fail = [&](const std::string& what) { return make_error(name + ": " + what); };

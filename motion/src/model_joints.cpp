@@ -1,10 +1,12 @@
 #include "csef/motion/model_joints.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
 #include <sstream>
 
+#include <Eigen/Geometry>
 #include <Eigen/LU>
 
 #include "csef/fields/model_limits.hpp"
@@ -31,6 +33,12 @@ double wrap_near(double x, double lo, double hi, double previous) noexcept {
   }
   return best;
 }
+
+// |cos q2| below which the split of q1 and q3 follows the previous frame (q2 within 0.057 deg
+// of +-90 deg, the sequence's gimbal lock), and how far the rotation may then move (rad): the
+// accuracy of a rotation written with six significant digits.
+constexpr double kGimbalLock = 1e-3;
+constexpr double kPoseAccuracy = 1e-6;
 
 bool is_rotation(const Eigen::Matrix3d& r) noexcept {
   if (!r.allFinite()) return false;
@@ -118,8 +126,22 @@ Result<ModelTrack> model_joints(const ArmTrack& arm, const fields::UpperLimb4& m
         << " arm: the humerus orientation is not a finite rotation";
       return make_error(s.str());
     }
-    const Eigen::Vector3d t =
+    Eigen::Vector3d t =
         nearest_triple(pose.rotation, lower, upper, previous, pose.axial_defined ? 3 : 2);
+    const double cos_q2 = std::abs(std::cos(t[1]));
+    if (i > 0 && cos_q2 < kGimbalLock) {
+      // The arm points (nearly) straight forward or back: q1 and q3 both turn it about its own
+      // axis. Every q1 within kPoseAccuracy / cos q2 of this triple's reproduces the rotation
+      // to kPoseAccuracy; of those, the one nearest the previous frame's q1 is taken, so that
+      // noise in the recording does not throw q1 and q3 about. q2, q3 then solve
+      // R_x(q1) R = R_y(-q2) R_z(q3).
+      const double half = kPoseAccuracy / std::max(cos_q2, 1e-300);
+      const double q1 = std::clamp(previous[0], t[0] - half, t[0] + half);
+      const Eigen::Matrix3d r = Eigen::AngleAxisd(q1, Eigen::Vector3d::UnitX()) * pose.rotation;
+      t[0] = q1;
+      t[1] = wrap_near(-std::atan2(r(0, 2), r(2, 2)), lower[1], upper[1], previous[1]);
+      t[2] = wrap_near(std::atan2(r(1, 0), r(1, 1)), lower[2], upper[2], previous[2]);
+    }
     track.q[i] << t, pose.elbow_flexion - 0.5 * kPi;
     previous = t;
   }

@@ -13,7 +13,8 @@ target_include_directories(hardening_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/stu
 # bakes run on lighter grids (cli_harness.hpp, light_config; docs/benchmarks.md, "CI time").
 # Every numeric config key against its documented range (csef/config/key_spec.hpp).
 csef_add_test(config_range_tests SOURCES test_config_ranges.cpp LIBS csef_cli)
-set(_cli_tests cli_tests plan_cli_tests hardening_cli_tests config_range_tests)
+csef_add_test(assess_cli_tests SOURCES test_assess_cli.cpp LIBS csef_cli csef_test_support)
+set(_cli_tests cli_tests plan_cli_tests hardening_cli_tests config_range_tests assess_cli_tests)
 if(CSEF_BUILD_SIM)
   csef_add_test(simulate_cli_tests SOURCES test_simulate_cli.cpp test_trial_log.cpp LIBS csef_cli)
   # test_trial_log.cpp calls the log writer of study/src.

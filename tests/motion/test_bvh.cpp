@@ -32,12 +32,19 @@ std::vector<Eigen::Vector4d> bvh_random_postures(const UpperLimb4& arm, std::siz
 }
 
 // The worst |q - truth| over the track, scaled by |cos q2| as in test_model_joints.cpp (the
-// sequence's own loss of precision near its gimbal lock).
+// sequence's own loss of precision near its gimbal lock); within 0.057 deg of the lock, where
+// the mapping keeps the rotation to 1e-6 rad but not the split of q1 and q3, the rotation's
+// error divided by 1e6 (so the bound below says 1e-6 rad there).
 double bvh_worst(const csef::motion::ModelTrack& t, const std::vector<Eigen::Vector4d>& truth) {
   double worst = 0.0;
-  for (std::size_t i = 0; i < truth.size(); ++i)
-    worst = std::max(worst, (t.q[i] - truth[i]).cwiseAbs().maxCoeff() *
-                                std::max(std::abs(std::cos(truth[i][1])), 1e-3));
+  for (std::size_t i = 0; i < truth.size(); ++i) {
+    const double c = std::abs(std::cos(truth[i][1]));
+    if (c < 1e-3)
+      worst = std::max(worst, 1e-6 * (UpperLimb4::shoulder_rotation(t.q[i]) -
+                                      UpperLimb4::shoulder_rotation(truth[i])).cwiseAbs().maxCoeff());
+    else
+      worst = std::max(worst, (t.q[i] - truth[i]).cwiseAbs().maxCoeff() * c);
+  }
   return worst;
 }
 

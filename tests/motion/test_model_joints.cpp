@@ -56,11 +56,18 @@ TEST_CASE("model joints: every posture within the limits comes back from its rot
     REQUIRE(mapped);
     REQUIRE(mapped->q.size() == truth.size());
     // The sequence's angles lose precision as 1/|cos q2| near q2 = +-pi/2 (its gimbal lock):
-    // the error scaled by |cos q2| is the rounding's.
+    // the error scaled by |cos q2| is the rounding's. Within 0.057 deg of the lock the mapping
+    // keeps the rotation (to 1e-6 rad) and not the split of q1 and q3.
     double worst = 0.0;
     for (std::size_t i = 0; i < truth.size(); ++i) {
-      worst = std::max(worst, (mapped->q[i] - truth[i]).cwiseAbs().maxCoeff() *
-                                  std::max(std::abs(std::cos(truth[i][1])), 1e-3));
+      const double c = std::abs(std::cos(truth[i][1]));
+      if (c < 1e-3) {
+        CHECK((UpperLimb4::shoulder_rotation(mapped->q[i]) - UpperLimb4::shoulder_rotation(truth[i]))
+                  .cwiseAbs().maxCoeff() < 1e-6);
+        CHECK(mapped->within_limits[i] == 1);
+        continue;
+      }
+      worst = std::max(worst, (mapped->q[i] - truth[i]).cwiseAbs().maxCoeff() * c);
       CHECK(mapped->within_limits[i] == 1);
       CHECK(mapped->axial_held[i] == 0);
     }
@@ -136,4 +143,36 @@ TEST_CASE("model joints: a pose that is not a rotation and a side mismatch are r
   auto s = csef::motion::model_joints(track, arm);
   REQUIRE_FALSE(s);
   CHECK(s.error() == "the recording's left arm cannot be mapped to a right arm model");
+}
+
+TEST_CASE("model joints: through the gimbal lock q1 and q3 stay continuous despite noise",
+          "[motion]") {
+  // q2 sweeps through 90 deg (the arm straight forward) with q1 and q3 fixed; each rotation is
+  // disturbed by 1e-6 rad, as six-digit angles in a file disturb it. Far from the lock the
+  // split of q1 and q3 is as good as the data (noise / cos q2); at it, the held q1 keeps it.
+  const UpperLimb4 arm;
+  const double q1 = 0.35, q3 = 0.09;
+  std::mt19937_64 rng(3);
+  std::normal_distribution<double> noise(0.0, 1e-6);
+  ArmTrack track;
+  std::vector<UpperLimb4::Joints> truth;
+  for (int i = 0; i <= 400; ++i) {
+    truth.push_back({q1, 1.2 + 0.7 * i / 400.0, q3, -0.5});
+    HumerusPose p = pose_of(truth.back());
+    const Eigen::Vector3d w(noise(rng), noise(rng), noise(rng));
+    p.rotation = Eigen::AngleAxisd(w.norm(), w.normalized()).toRotationMatrix() * p.rotation;
+    track.frames.push_back(p);
+  }
+  auto m = csef::motion::model_joints(track, arm);
+  REQUIRE(m);
+  double worst = 0.0;
+  for (std::size_t i = 0; i < truth.size(); ++i) {
+    worst = std::max(worst, (m->q[i] - truth[i]).cwiseAbs().maxCoeff());
+    CHECK(m->within_limits[i] == 1);
+    // The pose itself is kept: R_s of the mapped q is the given rotation to within the noise
+    // (and, at the lock, cos q2 times the held q1's error).
+    CHECK((UpperLimb4::shoulder_rotation(m->q[i]) - track.frames[i].rotation).cwiseAbs().maxCoeff() < 1e-5);
+  }
+  INFO("worst " << worst);
+  CHECK(worst < 2e-3);
 }

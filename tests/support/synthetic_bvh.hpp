@@ -25,6 +25,7 @@ struct SyntheticBvhStyle {
   double body_turn = 0.6;             ///< largest random hips/spine/chest/clavicle angle (rad)
   unsigned seed = 1;
   double frame_time = 0.01;           ///< s
+  int digits = 17;                    ///< significant digits of the numbers written
   std::vector<std::string> names = {"RightArm", "RightForeArm", "RightHand",
                                     "LeftArm",  "LeftForeArm",  "LeftHand"};
 };
@@ -36,9 +37,16 @@ inline Eigen::Matrix3d axis_rotation(char axis, double a) {
   return Eigen::AngleAxisd(a, v).toRotationMatrix();
 }
 // Angles (rad) of R = R_o0(a0) R_o1(a1) R_o2(a2) for the order o.
+// Of the two triples of a rotation (a, b, c) and (a + pi, pi - b, c + pi), the one with the
+// smaller angles, each in (-pi, pi], as exporters write them (near 0 for a joint near rest).
 inline Eigen::Vector3d euler_of(const Eigen::Matrix3d& r, const std::string& o) {
+  constexpr double kPi = 3.14159265358979323846;
   auto index = [](char c) { return c == 'X' ? 0 : c == 'Y' ? 1 : 2; };
-  return r.eulerAngles(index(o[0]), index(o[1]), index(o[2]));
+  auto wrap = [&](double x) { return std::remainder(x, 2.0 * kPi); };
+  const Eigen::Vector3d e = r.eulerAngles(index(o[0]), index(o[1]), index(o[2]));
+  const Eigen::Vector3d a(wrap(e[0]), wrap(e[1]), wrap(e[2]));
+  const Eigen::Vector3d b(wrap(e[0] + kPi), wrap(kPi - e[1]), wrap(e[2] + kPi));
+  return a.cwiseAbs().maxCoeff() <= b.cwiseAbs().maxCoeff() ? a : b;
 }
 inline Eigen::Matrix3d model_shoulder(const Eigen::Vector4d& q) {
   return axis_rotation('X', -q[0]) * axis_rotation('Y', -q[1]) * axis_rotation('Z', q[2]);
@@ -85,7 +93,9 @@ inline std::string synthetic_bvh(const std::vector<Eigen::Vector4d>& q_right,
   std::string text = "HIERARCHY\n";
   std::vector<int> depth(js.size(), 0);
   auto vec = [&](const Eigen::Vector3d& v) {
-    std::snprintf(buf, sizeof buf, "%.17g %.17g %.17g", v[0], v[1], v[2]);
+    // -0 written as 0, as exporters write it.
+    std::snprintf(buf, sizeof buf, "%.*g %.*g %.*g", style.digits, v[0] + 0.0, style.digits,
+                  v[1] + 0.0, style.digits, v[2] + 0.0);
     return std::string(buf);
   };
   for (std::size_t i = 0; i < js.size(); ++i) {

@@ -19,6 +19,7 @@ constexpr const char* kUsage =
     "  verify FILE        compare a baked file with the analytic field it was made from\n"
     "  slice FILE         a 2-D slice of a baked field as PNG and CSV\n"
     "  score --q a,b,c,d  RULA score, its parts and the surrogate of one posture\n"
+    "  assess RECORDING   grade recorded motion (BVH, OpenSim .mot/.sto) frame by frame\n"
     "  plan CONFIG.ini    plan one case (csef, tsef or ptp planner): path as CSV, HDF5, PNG\n"
     "  experiment table1  the paper's Table I and Fig. 5: three planners, named and random cases\n"
     "  simulate CONFIG    the HRC tasks in closed-loop simulation: Panda, controller, human\n"
@@ -45,6 +46,7 @@ int run_command(const std::string& command, const Args& args, std::istream& in, 
     if (command == "verify") return run_verify(args, out, err);
     if (command == "slice") return run_slice(args, out, err);
     if (command == "score") return run_score(args, out, err);
+    if (command == "assess") return run_assess(args, out, err);
     if (command == "plan") return run_plan(args, out, err);
     if (command == "experiment") return run_experiment(args, out, err);
 #ifdef CSEF_HAVE_SIM

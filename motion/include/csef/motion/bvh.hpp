@@ -24,6 +24,11 @@ struct BvhJointNames {
   std::string left_upper_arm, left_forearm, left_hand;
 };
 
+/// Sets one name of `names` from "key=NAME", key one of right_upper_arm, right_forearm,
+/// right_hand, left_upper_arm, left_forearm, left_hand. Error (one line): no '=', an unknown
+/// key (listing the keys), an empty name.
+Result<void> set_joint_name(BvhJointNames& names, std::string_view assignment);
+
 /// The recording in `text`, a BVH file's whole content. `name` names the input in errors.
 /// Both arms must be found: the thorax frame needs both shoulders (its left axis runs from the
 /// right shoulder to the left). Errors are one line "<name>: <what>" ("line N: ..." where a

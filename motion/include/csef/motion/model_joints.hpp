@@ -6,6 +6,9 @@
 // A rotation has two triples of this sequence (q1 + pi, pi - q2, q3 + pi, modulo 2 pi), and each
 // angle may be shifted by 2 pi: of these, the one nearest the arm's joint limits is taken
 // (least summed distance outside them), on a tie the one nearest the previous frame's.
+// Where the arm points within 0.057 deg of straight forward or back (|cos q2| < 1e-3, the
+// sequence's gimbal lock) the rotation fixes q1 and q3 apart only to its accuracy / cos q2:
+// of the q1 that reproduce it to 1e-6 rad, the one nearest the previous frame's is taken.
 #pragma once
 
 #include <cstdint>

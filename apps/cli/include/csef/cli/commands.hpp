@@ -17,6 +17,7 @@ int run_query(const Args& args, std::istream& in, std::ostream& out, std::ostrea
 int run_verify(const Args& args, std::ostream& out, std::ostream& err);
 int run_slice(const Args& args, std::ostream& out, std::ostream& err);
 int run_score(const Args& args, std::ostream& out, std::ostream& err);
+int run_assess(const Args& args, std::ostream& out, std::ostream& err);
 int run_plan(const Args& args, std::ostream& out, std::ostream& err);
 int run_experiment(const Args& args, std::ostream& out, std::ostream& err);
 /// Built with csef::sim only (CSEF_HAVE_SIM).

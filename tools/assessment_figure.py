@@ -1,0 +1,61 @@
+#!/usr/bin/env python3
+"""The timeline figure of `csef assess`, from its frames.csv: one panel per arm with the RULA
+grand score (steps) and the differentiable surrogate S over time, on the RULA action levels
+(shaded bands, labelled), and with a baked field a second axis with the field's value.
+
+usage: assessment_figure.py FRAMES.csv TIMELINE.png"""
+import sys
+
+from csef_plot import fail, pyplot, read_csv
+
+LEVELS = ((0.5, 2.5, "#d9f0d3", "1: acceptable (1-2)"),
+          (2.5, 4.5, "#fff2b3", "2: investigate (3-4)"),
+          (4.5, 6.5, "#fdd0a2", "3: change soon (5-6)"),
+          (6.5, 7.5, "#f4a6a6", "4: change now (7)"))
+
+
+def main(frames_csv, out_png):
+    plt = pyplot()
+    import numpy as np
+    from matplotlib.patches import Patch
+    f = read_csv(frames_csv)
+    if "arm" not in f or len(f["arm"]) == 0:
+        fail("%s: no frames" % frames_csv)
+    arms = [a for a in ("right", "left") if a in set(f["arm"])]
+    with_field = "field_value" in f
+    fig, axes = plt.subplots(len(arms), 1, figsize=(10.0, 3.6 * len(arms)), squeeze=False,
+                             sharex=True)
+    for ax, arm in zip(axes[:, 0], arms):
+        sel = np.array([a == arm for a in f["arm"]])
+        t = f["time_s"][sel]
+        for lo, hi, colour, _ in LEVELS:
+            ax.axhspan(lo, hi, color=colour, zorder=0)
+        ax.step(t, f["rula"][sel], where="mid", color="0.1", lw=1.6, label="RULA grand score")
+        ax.plot(t, f["surrogate"][sel], color="tab:blue", lw=1.4, label="surrogate S")
+        ax.set_ylim(0.5, 7.5)
+        ax.set_yticks(range(1, 8))
+        ax.set_ylabel("%s arm: score (1-7)" % arm)
+        ax.grid(alpha=0.3, axis="x")
+        handles, labels = ax.get_legend_handles_labels()
+        if with_field:
+            ax2 = ax.twinx()
+            ok = np.array([s == "ok" for s in np.array(f["field_status"])[sel]])
+            value = np.where(ok, f["field_value"][sel], np.nan)
+            line, = ax2.plot(t, value, color="tab:red", lw=1.2, ls="--")
+            ax2.set_ylabel("field value (weighted rad)", color="tab:red")
+            ax2.set_ylim(bottom=0.0)
+            handles.append(line)
+            labels.append("baked field (inside its grid)")
+        handles += [Patch(color=c, label=l) for _, _, c, l in LEVELS]
+        labels += [l for _, _, _, l in LEVELS]
+        ax.legend(handles, labels, loc="upper left", fontsize=8, ncol=2, framealpha=0.9)
+    axes[-1, 0].set_xlabel("time (s)")
+    fig.suptitle("RULA over the recording, by action level")
+    fig.tight_layout()
+    fig.savefig(out_png, dpi=110, format="png")  # the staged name has no .png suffix
+
+
+if __name__ == "__main__":
+    if len(sys.argv) != 3:
+        fail(__doc__.strip().splitlines()[-1])
+    main(sys.argv[1], sys.argv[2])
