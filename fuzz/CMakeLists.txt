@@ -1,5 +1,5 @@
 # libFuzzer targets (docs/hardening.md, "Fuzzing"): the HDF5 loader, the OctoMap reader, the
-# bake-config parser, the query line parser, and the experiment and simulation config readers. Build in a separate clang build directory:
+# recording readers, the bake-config parser, the query line parser, and the experiment and simulation config readers. Build in a separate clang build directory:
 #   cmake -S . -B build/fuzz -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang \
 #         -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCSEF_BUILD_FUZZ=ON -DCSEF_BUILD_TESTS=OFF \
 #         -DCSEF_BUILD_BENCH=OFF -DCSEF_BUILD_EXAMPLES=OFF
@@ -15,6 +15,10 @@ endfunction()
 if(CSEF_BUILD_FORMATS)
   csef_add_fuzzer(fuzz_hdf5 fuzz_hdf5.cpp csef::formats)
   csef_add_fuzzer(fuzz_octomap fuzz_octomap.cpp csef::formats)
+endif()
+# The recording readers (BVH, OpenSim .mot/.sto) and the mapping to the model's joints.
+if(TARGET csef_motion)
+  csef_add_fuzzer(fuzz_motion fuzz_motion.cpp csef::motion)
 endif()
 # The tool's config and argument parsing live in csef::config: no planner, no tool to build.
 if(TARGET csef_config)

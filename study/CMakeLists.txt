@@ -17,6 +17,7 @@ target_include_directories(csef_study SYSTEM PRIVATE ${HDF5_INCLUDE_DIRS})
 target_compile_definitions(csef_study PRIVATE CSEF_SOURCE_TREE="${PROJECT_SOURCE_DIR}")
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/tools/ DESTINATION ${CMAKE_INSTALL_DATADIR}/csef/tools)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/configs/ DESTINATION ${CMAKE_INSTALL_DATADIR}/csef/configs)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/recordings/ DESTINATION ${CMAKE_INSTALL_DATADIR}/csef/recordings)
 # The simulation campaigns, when csef::sim is built (CSEF_HAVE_SIM tells the faces).
 if(CSEF_BUILD_SIM)
   target_sources(csef_study PRIVATE src/sim_config_values.cpp src/sim_config.cpp

@@ -245,7 +245,7 @@ std::string normalised(std::string_view name) {
   return out;
 }
 
-// The names exporters give the arm's three joints (docs/motion.md, "Joint names"), in order of
+// The names exporters give the arm's three joints (docs/motion.md, "BVH", joint names), in order of
 // preference, for the right arm ("Right"/"R" becomes "Left"/"L" for the left).
 const std::array<std::vector<std::string>, 3>& right_names() {
   static const std::array<std::vector<std::string>, 3> names = {{

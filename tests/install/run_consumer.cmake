@@ -22,7 +22,7 @@ endif()
 # The public include folders: the libraries', the configure step's (the model list,
 # registered_models.hpp) and those of registered test models (CSEF_TEST_MODELS, tests/models).
 set(roots "${BUILD_DIR}/generated/include")
-foreach(library runtime fields baker formats config metadata verify planner robot sim study)
+foreach(library runtime fields baker formats config metadata verify motion planner robot sim study)
   list(APPEND roots "${CSEF_ROOT}/${library}/include")
 endforeach()
 file(GLOB model_roots LIST_DIRECTORIES true "${CSEF_ROOT}/tests/models/*/include")

@@ -57,7 +57,7 @@ def run(*args, cwd=None):
 
 @pytest.fixture(scope="module")
 def outputs(tmp_path_factory):
-    """The five kinds of HDF5 output, written by the tool, by name."""
+    """The six kinds of HDF5 output, written by the tool, by name."""
     work = tmp_path_factory.mktemp("readers")
     out = {}
     for name, text in [("csef", CSEF_2D), ("tsef", TSEF_3D)]:
@@ -78,6 +78,9 @@ def outputs(tmp_path_factory):
         "[start.a]\ncenter = 0.35, 0, -0.25\n")
     run("simulate", str(work / "co.ini"), "--out", str(work / "co"), "--no-figures")
     out["cocarrying"] = work / "co/trials/S1_A_a_csef.h5"
+    run("assess", str(SOURCE / "recordings/sample_reach.bvh"), "--field", str(out["tsef"]),
+        "--out", str(work / "assess"), "--no-figures")
+    out["assessment"] = work / "assess/assessment.h5"
     return out
 
 
@@ -191,6 +194,27 @@ def check_trial_log(ds, path, group="/"):
     check_every_variable_has_units(ds)
     hand, _ = raw(path, "hand", group)
     np.testing.assert_array_equal(ds["hand"].values, hand)
+
+
+def test_assessment_in_xarray(outputs):
+    path = outputs["assessment"]
+    with xr.open_dataset(path, engine="h5netcdf", group="right") as ds:
+        check_coordinate(ds, path, "time", "s", "right")
+        t = ds["time"].values
+        assert len(t) == 121 and t[0] == 0 and np.all(np.diff(t) > 0)
+        assert ds["q"].dims == ("time", "joint") and labels(ds, "joint") == [f"q{i}" for i in range(1, 5)]
+        assert ds["q"].attrs["units"] == "rad"
+        assert ds["rula"].dims == ("time",) and int(ds["rula"].max()) <= 7
+        # The field's lookups along its axes, the flags with their meanings.
+        assert ds["field_gradient"].dims == ("time", "field_axis")
+        assert labels(ds, "field_axis") == ["x", "y", "z"]
+        assert ds["field_status"].attrs["flag_meanings"].split()[0] == "ok"
+        assert ds["within_limits"].attrs["flag_meanings"] == "no yes"
+        check_every_variable_has_units(ds)
+        q, _ = raw(path, "q", "right")
+        np.testing.assert_array_equal(ds["q"].values, q)
+    with xr.open_dataset(path, engine="h5netcdf") as root:
+        assert root.attrs["Conventions"] == "CF-1.8" and root.attrs["arms"] == "right"
 
 
 def test_single_arm_trial_log_in_xarray(outputs):

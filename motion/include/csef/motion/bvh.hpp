@@ -17,7 +17,7 @@ namespace csef::motion {
 
 /// Which joints of the skeleton are the upper arm (the shoulder joint), the forearm (the
 /// elbow) and the hand (the wrist) of each arm. An empty name is looked up among the names
-/// exporters use (kUpperArmNames ... in docs/motion.md), matched ignoring case, '_', '-',
+/// exporters use (the table in docs/motion.md, "BVH"), matched ignoring case, '_', '-',
 /// ' ' and ':' prefixes ("mixamorig:RightArm").
 struct BvhJointNames {
   std::string right_upper_arm, right_forearm, right_hand;
