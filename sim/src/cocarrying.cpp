@@ -164,7 +164,7 @@ Result<CocarryingResult> run_cocarrying_trial(const runtime::Grid<4>& left_field
   for (int i = 0; i < 2; ++i) {
     world_from_shoulder[i] = spec.world_from_torso * Eigen::Translation3d(p0[i]);
     hand0[i] = world_from_shoulder[i] * arms[i]->fk(q0[i]);
-    Result<PandaModel> model = PandaModel::create();
+    Result<PandaModel> model = make_robot_model(spec.robot_model);
     if (!model) return with_context(spec.name, model);
     Eigen::Isometry3d ee = model->ee_pose(spec.robot_seed);
     ee.translation() = bases[i].inverse(Eigen::Isometry) * (hand0[i] + spec.object_depth * forward);

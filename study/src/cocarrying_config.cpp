@@ -99,6 +99,7 @@ std::optional<Error> read_cocarrying_options(const SimConfigValues& v, Cocarryin
   }
   b.base_left.translation() = base_l;
   b.base_right.translation() = base_r;
+  if (auto e = read_robot_keys(v, b.robot_model, b.impedance)) return e;
   if ((base_l - base_r).norm() < 0.2)
     return v.bad("robot.base_right", "the two Panda bases must be at least 0.2 m apart");
   return std::nullopt;

@@ -22,8 +22,7 @@ namespace {
 const std::set<std::string> kSimulationKeys = {
     "simulation.seed", "simulation.methods",  "online.max_lead", "online.step",
     "online.tol",      "online.timeout",      "guidance.target", "drilling.point",
-    "drilling.spread", "drilling.workpieces", "human.model",     "robot.urdf",
-    "robot.urdf_base_link", "robot.urdf_tip_link"};
+    "drilling.spread", "drilling.workpieces", "human.model"};
 const SectionKeys kSimSections = {{"subject",
                                    {{"field", "body_mass", "shoulder", "yaw", "height"},
                                     "a subject has field, body_mass, shoulder, yaw, height"}},
@@ -124,28 +123,8 @@ std::optional<Error> read_options(const SimConfigValues& v, SimConfig& c) {
   return std::nullopt;
 }
 
-// robot.urdf: the arm from a URDF (relative to the config), read and checked here, once;
-// its joints' effort limits become the controller's torque clamp (docs/robot.md).
 std::optional<Error> read_robot(const SimConfigValues& v, SimConfig& c) {
-  if (!v.has("robot.urdf")) {
-    for (const char* key : {"robot.urdf_base_link", "robot.urdf_tip_link"})
-      if (v.has(key)) return v.bad(key, "only with robot.urdf");
-    return std::nullopt;
-  }
-  sim::UrdfOptions options;
-  if (v.has("robot.urdf_base_link"))
-    options.base_link = std::string(config::trim(v.value("robot.urdf_base_link")));
-  if (v.has("robot.urdf_tip_link"))
-    options.tip_link = std::string(config::trim(v.value("robot.urdf_tip_link")));
-  const std::filesystem::path file =
-      std::filesystem::path(v.path()).parent_path() / std::string(config::trim(v.value("robot.urdf")));
-  Result<sim::RobotDescription> d = sim::load_robot_description(file.string(), options);
-  if (!d) return v.bad("robot.urdf", d.error());
-  Result<sim::PandaModel> m = sim::make_robot_model(*d);
-  if (!m) return v.bad("robot.urdf", m.error());
-  c.base.impedance.max_torque = m->limits().effort;
-  c.base.robot_model = std::move(*d);
-  return std::nullopt;
+  return read_robot_keys(v, c.base.robot_model, c.base.impedance);
 }
 
 // simulation.methods: what every trial runs, in this order.

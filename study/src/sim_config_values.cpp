@@ -1,8 +1,10 @@
 #include "sim_config_values.hpp"
 
 #include <algorithm>
+#include <filesystem>
 
 #include "csef/config/text_file.hpp"
+#include "csef/sim/panda_model.hpp"
 
 namespace csef::study {
 
@@ -28,6 +30,9 @@ const std::set<std::string>& shared_sim_keys() {
                                              "grasp.damping",
                                              "robot.translational_stiffness",
                                              "robot.rotational_stiffness",
+                                             "robot.urdf",
+                                             "robot.urdf_base_link",
+                                             "robot.urdf_tip_link",
                                              "robot.filter",
                                              "robot.seed",
                                              "plant.substeps",
@@ -134,6 +139,29 @@ std::vector<config::KeySpec> shared_sim_key_specs() {
       open_lo(closed("csef.step", Real, 0.0, 0.1, "rad")),
       closed("csef.max_joint_speed", Real, 0.1, 10.0, "rad/s"),
   };
+}
+
+std::optional<Error> read_robot_keys(const SimConfigValues& v, sim::RobotDescription& robot,
+                                     robot::ImpedanceOptions& impedance) {
+  if (!v.has("robot.urdf")) {
+    for (const char* key : {"robot.urdf_base_link", "robot.urdf_tip_link"})
+      if (v.has(key)) return v.bad(key, "only with robot.urdf");
+    return std::nullopt;
+  }
+  sim::UrdfOptions options;
+  if (v.has("robot.urdf_base_link"))
+    options.base_link = std::string(config::trim(v.value("robot.urdf_base_link")));
+  if (v.has("robot.urdf_tip_link"))
+    options.tip_link = std::string(config::trim(v.value("robot.urdf_tip_link")));
+  const std::filesystem::path file =
+      std::filesystem::path(v.path()).parent_path() / std::string(config::trim(v.value("robot.urdf")));
+  Result<sim::RobotDescription> d = sim::load_robot_description(file.string(), options);
+  if (!d) return v.bad("robot.urdf", d.error());
+  Result<sim::PandaModel> m = sim::make_robot_model(*d);
+  if (!m) return v.bad("robot.urdf", m.error());
+  impedance.max_torque = m->limits().effort;
+  robot = std::move(*d);
+  return std::nullopt;
 }
 
 std::optional<Error> read_shared_sim_keys(const SimConfigValues& v, const SharedSimOptions& to) {

@@ -108,6 +108,13 @@ struct SharedSimOptions {
 };
 
 /// Reads the shared keys that are given into `to` (the others keep their values).
+/// [robot] urdf, urdf_base_link, urdf_tip_link: the arm from a URDF (a path relative to the
+/// config), read and checked here, once, into `robot` (make_robot_model builds it in every
+/// trial); its joints' effort limits become `impedance`'s torque clamp (docs/robot.md). Absent:
+/// both keep their values (the Panda). Errors name the key.
+std::optional<Error> read_robot_keys(const SimConfigValues& v, sim::RobotDescription& robot,
+                                     robot::ImpedanceOptions& impedance);
+
 std::optional<Error> read_shared_sim_keys(const SimConfigValues& values,
                                           const SharedSimOptions& to);
 

@@ -3,6 +3,11 @@
 // line and exit 2 without output.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
 #include <hdf5.h>
 #include <hdf5_hl.h>
 
@@ -249,4 +254,64 @@ TEST_CASE("A co-carrying config whose every start lies in both arms' Omega is re
                       "co.ini: subject S1: every start is in Omega: f_e is zero and the trial "
                       "cannot test the field",
                       out);
+}
+
+namespace {
+// summary.csv's rows as cells, without its wall_time_s column (what the wall clock decides).
+std::vector<std::vector<std::string>> cocarry_summary_cells(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  std::vector<std::vector<std::string>> rows;
+  std::string line;
+  std::size_t wall = std::string::npos;
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    std::stringstream row(line);
+    for (std::string cell; std::getline(row, cell, ',');) cells.push_back(cell);
+    if (wall == std::string::npos)
+      wall = static_cast<std::size_t>(std::find(cells.begin(), cells.end(), "wall_time_s") - cells.begin());
+    REQUIRE(wall < cells.size());
+    cells.erase(cells.begin() + static_cast<std::ptrdiff_t>(wall));
+    rows.push_back(cells);
+  }
+  return rows;
+}
+}  // namespace
+
+TEST_CASE("Co-carrying with robot.urdf = the shipped Panda URDF gives the same summary",
+          "[sim][cli][cocarrying][urdf]") {
+  const auto dir = test::scratch_dir("cocarry_urdf");
+  std::filesystem::create_directories(dir / "dh");
+  std::filesystem::create_directories(dir / "urdf");
+  std::filesystem::copy_file(test::source_path("robot/urdf/panda.urdf"), dir / "urdf/panda.urdf");
+  const test::Run dh = test::csef_run(
+      {"simulate", cocarry_config(dir / "dh"), "--out", (dir / "dh/out").string(), "--no-figures"});
+  const test::Run urdf =
+      test::csef_run({"simulate", cocarry_config(dir / "urdf", "[robot]\nurdf = panda.urdf\n"), "--out",
+                      (dir / "urdf/out").string(), "--no-figures"});
+  INFO(dh.err << urdf.err);
+  REQUIRE(dh.code == 0);
+  REQUIRE(urdf.code == 0);
+  // The two chains agree to about 1e-15 (tests/sim/test_urdf_robot.cpp); two robots over
+  // 3 s of contact carry that into the summary's sixth digit at most (one rmse in one arm
+  // printed 0.216456 against 0.216457): equal text, or numbers within 2e-5 of each other.
+  const auto a = cocarry_summary_cells(dir / "dh/out/summary.csv");
+  const auto b = cocarry_summary_cells(dir / "urdf/out/summary.csv");
+  REQUIRE(a.size() > 2);
+  REQUIRE(a.size() == b.size());
+  for (std::size_t r = 0; r < a.size(); ++r) {
+    REQUIRE(a[r].size() == b[r].size());
+    for (std::size_t k = 0; k < a[r].size(); ++k) {
+      if (a[r][k] == b[r][k]) continue;
+      INFO("row " << r << " column " << a[0][k] << ": " << a[r][k] << " vs " << b[r][k]);
+      const double x = std::stod(a[r][k]), y = std::stod(b[r][k]);
+      CHECK(std::abs(x - y) <= 2e-5 * std::max(1.0, std::abs(x)));
+    }
+  }
+  // A URDF that is not one: the key named, exit 2.
+  const test::Run bad = test::csef_run({"simulate",
+                                        cocarry_config(dir / "urdf", "[robot]\nurdf = co.ini\n"),
+                                        "--out", (dir / "urdf/bad").string(), "--no-figures"});
+  CHECK(bad.code == 2);
+  CHECK(bad.err.find("robot.urdf") != std::string::npos);
+  CHECK_FALSE(std::filesystem::exists(dir / "urdf/bad"));
 }

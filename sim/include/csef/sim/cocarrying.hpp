@@ -35,6 +35,9 @@ struct CocarryingSpec {
   Eigen::Isometry3d base_left = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d base_right = Eigen::Isometry3d::Identity();
   Vector7 robot_seed = Vector7::Zero();
+  /// Both robots' arm: the Panda's built-in chain (empty urdf) or another 7-joint arm's URDF
+  /// (panda_model.hpp, make_robot_model), the same on both sides.
+  RobotDescription robot_model;
   HumanArmOptions human;              ///< gains and body mass (world_from_shoulder ignored)
   CocarryingPlantOptions plant;       ///< integration, friction, grasp, object, hand load
   robot::ImpedanceOptions impedance;  ///< both controllers
