@@ -15,6 +15,7 @@
 #include "csef/baker/baked_grid.hpp"
 #include "csef/fields/model_registry.hpp"
 #include "csef/sim/arm26_muscles.hpp"
+#include "csef/sim/sagittal_arm.hpp"
 #include "csef/sim/trial.hpp"
 #include "csef/study/number_text.hpp"
 #include "csef/study/paired_comparison.hpp"
