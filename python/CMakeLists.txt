@@ -15,7 +15,8 @@ pybind11_add_module(csef_python MODULE NO_EXTRAS
   src/bake.cpp
   src/rula.cpp
   src/planner.cpp
-  src/study.cpp)
+  src/study.cpp
+  src/assess.cpp)
 target_link_libraries(csef_python PRIVATE csef_study csef_config csef_metadata csef_planner csef_formats
                                           csef_baker csef_fields csef_runtime)
 target_include_directories(csef_python PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

@@ -81,3 +81,58 @@ def load(path: PathArg) -> Field: ...
 def bake(config: PathArg, *, out: Optional[PathArg] = None, threads: Optional[int] = None,
          quiet: bool = True, max_memory: int = 4 << 30,
          progress: Optional[Callable[[int, int], Any]] = None) -> list[dict[str, Any]]: ...
+
+# Recorded motion graded frame by frame (docs/python.md, "Recorded motion: csef.assess");
+# every array has one entry (row) per frame, n frames.
+class ArmResult:
+    arm: str                                        # 'right' or 'left'
+    source: str                                     # the recording's joints or coordinates
+    q: npt.NDArray[np.float64]                      # (n, 4) rad
+    within_limits: npt.NDArray[np.bool_]            # (n,)
+    axial_held: npt.NDArray[np.bool_]               # (n,)
+    rula: npt.NDArray[np.int32]                     # (n,) grand score 1..7
+    action_level: npt.NDArray[np.int32]             # (n,) 1..4
+    upper_arm: npt.NDArray[np.int32]
+    upper_arm_position: npt.NDArray[np.int32]
+    lower_arm: npt.NDArray[np.int32]
+    wrist: npt.NDArray[np.int32]
+    wrist_twist: npt.NDArray[np.int32]
+    score_a: npt.NDArray[np.int32]
+    score_b: npt.NDArray[np.int32]
+    wrist_arm: npt.NDArray[np.int32]
+    neck_trunk_leg: npt.NDArray[np.int32]
+    abducted: npt.NDArray[np.bool_]
+    across_midline: npt.NDArray[np.bool_]
+    out_to_side: npt.NDArray[np.bool_]
+    elevation_deg: npt.NDArray[np.float64]
+    extension_deg: npt.NDArray[np.float64]
+    abduction_deg: npt.NDArray[np.float64]
+    elbow_flexion_deg: npt.NDArray[np.float64]
+    hand_lateral_m: npt.NDArray[np.float64]
+    surrogate: npt.NDArray[np.float64]              # (n,) in [1, 7]
+    surrogate_gradient: npt.NDArray[np.float64]     # (n, 4) per rad
+    # With a field (None without): D = the field's dimension.
+    field_value: Optional[npt.NDArray[np.float64]]     # (n,)
+    field_gradient: Optional[npt.NDArray[np.float64]]  # (n, D) per axis unit
+    improvement: Optional[npt.NDArray[np.float64]]     # (n, D) -grad/|grad|
+    field_status: Optional[npt.NDArray[np.str_]]       # (n,) 'ok', 'out_of_bounds', ...
+    summary: dict[str, Any]
+
+class Assessment:
+    recording: str
+    format: str                      # 'bvh', 'mot' or 'sto'
+    notes: list[str]
+    time: npt.NDArray[np.float64]    # (n,) s
+    height_m: float
+    subject: Optional[str]           # the bake config, None for the default subject
+    field: Optional[str]
+    field_kind: Optional[str]        # 'csef', 'tsef' or None
+    field_axes: list[str]
+    field_units: list[str]
+    arms: dict[str, ArmResult]       # 'right' first
+    def summary_markdown(self) -> str: ...
+    def csv(self) -> str: ...
+    def write(self, out: PathArg, figures: bool = True) -> None: ...
+
+def assess(recording: PathArg, subject: Optional[PathArg] = None, field: Optional[PathArg] = None,
+           arm: Optional[str] = None, joints: Optional[dict[str, str]] = None) -> Assessment: ...

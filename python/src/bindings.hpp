@@ -36,5 +36,6 @@ void bind_bake(py::module_& m);
 void bind_rula(py::module_& m);
 void bind_planner(py::module_& m);
 void bind_study(py::module_& m);
+void bind_assess(py::module_& m);
 
 }  // namespace csef::python

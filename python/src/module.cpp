@@ -31,4 +31,5 @@ PYBIND11_MODULE(_csef, m) {
   bind_rula(m);
   bind_planner(m);
   bind_study(m);
+  bind_assess(m);
 }
