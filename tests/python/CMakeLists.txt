@@ -11,7 +11,7 @@ set(_env "PYTHONPATH=${PROJECT_BINARY_DIR}/python"
          "CSEF_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
          "CSEF_BUILD_DIR=${PROJECT_BINARY_DIR}"
          "CSEF_CMAKE=${CMAKE_COMMAND}")
-foreach(_t field bake rula planner study example install hardening readers)
+foreach(_t field bake rula planner study assess example install hardening readers)
   add_test(NAME "python: test_${_t}.py"
            COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
                    --basetemp=${CMAKE_CURRENT_BINARY_DIR}/pytest-${_t}  # its own, for ctest -j
