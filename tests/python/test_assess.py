@@ -217,3 +217,17 @@ def test_the_example_of_docs_python_md_runs(tmp_path, monkeypatch, capsys):
     monkeypatch.chdir(tmp_path)
     exec(compile(block, "docs/python.md", "exec"), {})
     assert (tmp_path / "sample-assessment" / "frames.csv").is_file()
+
+
+def test_a_path_that_is_not_utf8(sample, tmp_path):
+    path = os.fsencode(tmp_path) + b"/reach_\xff.bvh"
+    with open(path, "wb") as f:
+        f.write(SAMPLE.read_bytes())
+    a = csef.assess(path)
+    assert os.fsencode(a.recording) == path
+    np.testing.assert_array_equal(a.arms["right"].q, sample.arms["right"].q)
+    a.write(os.fsdecode(path) + "-out", figures=False)
+    assert os.path.isfile(path + b"-out/frames.csv")
+    with pytest.raises(csef.Error) as e:
+        csef.assess(path + b".missing")
+    assert os.fsencode(str(e.value)).startswith(path + b".missing: ")
