@@ -117,7 +117,7 @@ motion::BvhJointNames joint_names(const py::object& joints) {
   return names;
 }
 
-Shared assess(const py::object& recording, const py::object& subject_arg, const py::object& field_arg,
+Shared assess_recording(const py::object& recording, const py::object& subject_arg, const py::object& field_arg,
               const std::optional<std::string>& arm, const py::object& joints) {
   // Every argument checked before anything is read: a bad argument is named first.
   study::AssessmentRequest request;
@@ -278,7 +278,7 @@ void bind_assess(py::module_& m) {
            "with the tool's one-line message.")
       .def("__repr__", &assessment_repr);
 
-  m.def("assess", &assess, py::arg("recording"), py::arg("subject") = py::none(),
+  m.def("assess", &assess_recording, py::arg("recording"), py::arg("subject") = py::none(),
         py::arg("field") = py::none(), py::arg("arm") = py::none(), py::arg("joints") = py::none(),
         "Grades recorded motion frame by frame, as `csef assess`: recording= a .bvh, .mot or "
         ".sto file; subject= a bake config whose subject (segments, arms, limits) and "
