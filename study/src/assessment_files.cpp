@@ -1,7 +1,6 @@
 // The assessment's files: frames.csv (one row per frame and arm), summary.md, assessment.h5
 // (a group per arm, netCDF-4 dimensions) and timeline.png, written all or nothing.
 #include <cmath>
-#include <cstdio>
 #include <sstream>
 
 #include <hdf5_hl.h>
@@ -9,6 +8,7 @@
 #include "csef/fields/numbers.hpp"
 #include "csef/study/assessment.hpp"
 #include "csef/study/figure_script.hpp"
+#include "csef/study/number_text.hpp"
 #include "hdf5_image.hpp"
 #include "output_folder.hpp"
 
@@ -16,16 +16,8 @@ namespace csef::study {
 namespace {
 
 // Every double at full precision: a row of the CSV reproduces the frame exactly.
-std::string full(double x) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.17g", x);
-  return b;
-}
-std::string short_number(double x, int digits = 4) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.*g", digits, x);
-  return b;
-}
+std::string full(double x) { return sci(x, 17); }
+std::string short_number(double x, int digits = 4) { return sci(x, digits); }
 
 const char* const kStatusMeanings = "ok out_of_bounds invalid_input dimension_mismatch not_loaded";
 

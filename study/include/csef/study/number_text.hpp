@@ -16,10 +16,11 @@ inline std::string num(double v, int precision = 4) {
   return o.str();
 }
 
-/// v with 3 significant digits in the stream's default notation ("0.00123", "1.2e-05").
-inline std::string sci(double v) {
+/// v with `digits` significant digits in the stream's default notation ("0.00123",
+/// "1.2e-05"); 17 digits give the double back exactly when read ("full precision").
+inline std::string sci(double v, int digits = 3) {
   std::ostringstream o;
-  o.precision(3);
+  o.precision(digits);
   o << v;
   return o.str();
 }
