@@ -23,9 +23,13 @@ def main(frames_csv, out_png):
         fail("%s: no frames" % frames_csv)
     arms = [a for a in ("right", "left") if a in set(f["arm"])]
     with_field = "field_value" in f
-    fig, axes = plt.subplots(len(arms), 1, figsize=(10.0, 3.6 * len(arms)), squeeze=False,
-                             sharex=True)
-    for ax, arm in zip(axes[:, 0], arms):
+    rows = len(arms) * (2 if with_field else 1)
+    heights = [3.0, 1.6] * len(arms) if with_field else [3.0] * len(arms)
+    fig, axes = plt.subplots(rows, 1, figsize=(11.0, sum(heights) + 0.9), squeeze=False,
+                             sharex=True, gridspec_kw={"height_ratios": heights})
+    axes = axes[:, 0]
+    for k, arm in enumerate(arms):
+        ax = axes[k * 2 if with_field else k]
         sel = np.array([a == arm for a in f["arm"]])
         t = f["time_s"][sel]
         for lo, hi, colour, _ in LEVELS:
@@ -34,23 +38,28 @@ def main(frames_csv, out_png):
         ax.plot(t, f["surrogate"][sel], color="tab:blue", lw=1.4, label="surrogate S")
         ax.set_ylim(0.5, 7.5)
         ax.set_yticks(range(1, 8))
-        ax.set_ylabel("%s arm: score (1-7)" % arm)
+        ax.set_ylabel("%s arm\nscore (1-7)" % arm)
         ax.grid(alpha=0.3, axis="x")
         handles, labels = ax.get_legend_handles_labels()
-        if with_field:
-            ax2 = ax.twinx()
-            ok = np.array([s == "ok" for s in np.array(f["field_status"])[sel]])
-            value = np.where(ok, f["field_value"][sel], np.nan)
-            line, = ax2.plot(t, value, color="tab:red", lw=1.2, ls="--")
-            ax2.set_ylabel("field value (weighted rad)", color="tab:red")
-            ax2.set_ylim(bottom=0.0)
-            handles.append(line)
-            labels.append("baked field (inside its grid)")
         handles += [Patch(color=c, label=l) for _, _, c, l in LEVELS]
         labels += [l for _, _, _, l in LEVELS]
-        ax.legend(handles, labels, loc="upper left", fontsize=8, ncol=2, framealpha=0.9)
-    axes[-1, 0].set_xlabel("time (s)")
-    fig.suptitle("RULA over the recording, by action level")
+        ax.legend(handles, labels, loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8,
+                  title="RULA action level", title_fontsize=8)
+        if with_field:
+            fx = axes[k * 2 + 1]
+            ok = np.array([s == "ok" for s in np.array(f["field_status"])[sel]])
+            value = np.where(ok, f["field_value"][sel], np.nan)
+            fx.plot(t, value, color="tab:red", lw=1.4, label="baked field f_e (inside its grid)")
+            fx.fill_between(t, 0.0, 1.0, where=ok & (value <= 0.0), color="tab:green",
+                            alpha=0.2, transform=fx.get_xaxis_transform(),
+                            label="inside Omega (f_e = 0)")
+            fx.set_ylim(bottom=0.0)
+            fx.set_ylabel("%s arm\nfield (weighted rad)" % arm)
+            fx.grid(alpha=0.3)
+            fx.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8)
+    axes[-1].set_xlabel("time (s)")
+    fig.suptitle("RULA over the recording, by action level" +
+                 (", and the baked field" if with_field else ""))
     fig.tight_layout()
     fig.savefig(out_png, dpi=110, format="png")  # the staged name has no .png suffix
 
