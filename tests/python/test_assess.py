@@ -115,6 +115,26 @@ def test_pathlike_and_write(sample, tmp_path):
     assert (tmp_path / "out/frames.csv").read_text() == sample.csv()
 
 
+def png_size(path):
+    """(width, height) of a PNG file, from its IHDR chunk."""
+    head = path.read_bytes()[:24]
+    assert head[:8] == b"\x89PNG\r\n\x1a\n", f"{path} is not a PNG"
+    return int.from_bytes(head[16:20], "big"), int.from_bytes(head[20:24], "big")
+
+
+def test_write_with_the_figure(sample, tmp_path):
+    """write() draws the timeline as `csef assess` does: the same figure from the same frames."""
+    sample.write(tmp_path / "py")
+    assert sorted(os.listdir(tmp_path / "py")) == ["assessment.h5", "frames.csv", "summary.md",
+                                                   "timeline.png"]
+    width, height = png_size(tmp_path / "py/timeline.png")
+    assert width >= 600 and height >= 400
+    subprocess.run([TOOL, "assess", str(SAMPLE), "--out", str(tmp_path / "tool")], check=True,
+                   stdout=subprocess.DEVNULL)
+    assert (tmp_path / "py/frames.csv").read_bytes() == (tmp_path / "tool/frames.csv").read_bytes()
+    assert png_size(tmp_path / "py/timeline.png") == png_size(tmp_path / "tool/timeline.png")
+
+
 def test_one_arm(sample):
     left = csef.assess(SAMPLE, arm="left")
     assert list(left.arms) == ["left"]
