@@ -127,6 +127,24 @@ bool parse_count(std::string_view s, std::uint64_t& v) noexcept {
   return ec == std::errc() && p == s.data() + s.size();
 }
 
+// A column's coordinate name: the label itself, or, in OpenSim 4's states files (a forward
+// simulation's states, a Moco solution, inverse kinematics' states output), the coordinate of a
+// `/jointset/<joint>/<coordinate>/value` path; empty for any other path (its `/speed`, a
+// muscle's `/activation`, ...), which no coordinate set names.
+std::string_view coordinate_of(std::string_view label) noexcept {
+  if (label.empty() || label.front() != '/') return label;
+  constexpr std::string_view kJointSet = "/jointset/", kValue = "/value";
+  if (label.size() <= kJointSet.size() + kValue.size() || label.substr(0, kJointSet.size()) != kJointSet ||
+      label.substr(label.size() - kValue.size()) != kValue)
+    return {};
+  const std::string_view rest =  // <joint>/<coordinate>
+      label.substr(kJointSet.size(), label.size() - kJointSet.size() - kValue.size());
+  const std::size_t slash = rest.find('/');
+  if (slash == 0 || slash == std::string_view::npos || rest.find('/', slash + 1) != std::string_view::npos)
+    return {};
+  return rest.substr(slash + 1);
+}
+
 std::string known_sets() {
   return "Holzbaur 2005 (elv_angle, shoulder_elv, shoulder_rot, elbow_flexion), "
          "Rajagopal 2015 / Hamner 2010 (arm_flex_r, arm_add_r, arm_rot_r, elbow_flex_r or "
@@ -219,7 +237,9 @@ Result<Recording> read_opensim_storage(std::string_view text, std::string_view f
     return fail_at(labels_line, "nColumns is " + std::to_string(n_columns) + " but the line names " +
                                     std::to_string(labels.size()) + " columns");
 
-  // The coordinate sets the columns hold.
+  // The coordinate sets the columns hold, each coordinate in one column only.
+  std::vector<std::string_view> coordinates(labels.size());
+  for (std::size_t c = 0; c < labels.size(); ++c) coordinates[c] = coordinate_of(labels[c]);
   struct Found {
     const ColumnSet* set;
     std::array<int, 4> index;
@@ -233,12 +253,17 @@ Result<Recording> read_opensim_storage(std::string_view text, std::string_view f
     bool complete = true;
     for (int k = 0; k < 4; ++k) {
       if (s.columns[k] == nullptr) continue;
-      const auto it = std::find(labels.begin(), labels.end(), std::string_view(s.columns[k]));
-      if (it == labels.end()) {
+      const std::string_view want(s.columns[k]);
+      const auto it = std::find(coordinates.begin(), coordinates.end(), want);
+      if (it == coordinates.end()) {
         complete = false;
         break;
       }
-      f.index[k] = static_cast<int>(it - labels.begin());
+      f.index[k] = static_cast<int>(it - coordinates.begin());
+      if (const auto again = std::find(it + 1, coordinates.end(), want); again != coordinates.end())
+        return fail_at(labels_line, "coordinate " + quoted(want) + " is in two columns, " +
+                                        quoted(labels[static_cast<std::size_t>(f.index[k])]) + " and " +
+                                        quoted(labels[static_cast<std::size_t>(again - coordinates.begin())]));
     }
     if (complete) found.push_back(f);
   }

@@ -4,6 +4,7 @@
 // refusal with its one line.
 #include <cmath>
 #include <random>
+#include <sstream>
 #include <string>
 
 #include <Eigen/Geometry>
@@ -174,6 +175,68 @@ TEST_CASE("opensim storage: whitespace separation and the older datarows header"
   REQUIRE(rec);
   REQUIRE(rec->frame_count() == 2);
   osim_check_q(osim_q(*rec, Side::Right, 1), {0, 15 * kOsimDeg, 0, 0}, 1e-12);
+}
+
+TEST_CASE("opensim storage: an OpenSim 4 states file reads as the same coordinates by name",
+          "[motion]") {
+  // The states columns of both arms in OpenSim 4's order (each coordinate's value, then its
+  // speed), between other joints' states and a muscle's; radians. The same numbers under plain
+  // coordinate names must give bit-identical frames.
+  const char* const coords[] = {"arm_flex_r", "arm_add_r", "arm_rot_r", "elbow_flex_r",
+                                "arm_flex_l", "arm_add_l", "arm_rot_l", "elbow_flex_l"};
+  const char* const joints[] = {"acromial_r", "acromial_r", "acromial_r", "elbow_r",
+                                "acromial_l", "acromial_l", "acromial_l", "elbow_l"};
+  std::string plain = "time\tlumbar_extension", states = "time\t/jointset/back/lumbar_extension/value";
+  for (int k = 0; k < 8; ++k) {
+    plain += std::string("\t") + coords[k] + "\tspeed_" + coords[k];
+    states += std::string("\t/jointset/") + joints[k] + "/" + coords[k] + "/value\t/jointset/" +
+              joints[k] + "/" + coords[k] + "/speed";
+  }
+  plain += "\tactivation";
+  states += "\t/forceset/bic_r/activation";
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> angle(-1.2, 1.2);
+  std::string rows;
+  for (int i = 0; i < 20; ++i) {
+    std::ostringstream r;
+    r.precision(17);
+    r << 0.01 * i << '\t' << angle(rng);
+    for (int k = 0; k < 8; ++k) r << '\t' << (k % 4 == 3 ? 1.0 + 0.5 * angle(rng) : angle(rng)) << '\t' << angle(rng);
+    r << "\t0.25\n";
+    rows += r.str();
+  }
+  auto by_name = csef::motion::read_opensim_storage(osim_text(plain, rows, "no"), "sto", "f.sto");
+  auto by_path = csef::motion::read_opensim_storage(osim_text(states, rows, "no"), "sto", "f.sto");
+  REQUIRE(by_name);
+  REQUIRE(by_path);
+  REQUIRE(by_path->arms.size() == 2);
+  REQUIRE(by_path->frame_count() == 20);
+  for (std::size_t a = 0; a < 2; ++a) {
+    CHECK(by_path->arms[a].side == by_name->arms[a].side);
+    CHECK(by_path->arms[a].source == by_name->arms[a].source);
+    for (std::size_t i = 0; i < 20; ++i) {
+      CHECK(by_path->arms[a].frames[i].rotation == by_name->arms[a].frames[i].rotation);
+      CHECK(by_path->arms[a].frames[i].elbow_flexion == by_name->arms[a].frames[i].elbow_flexion);
+    }
+  }
+  CHECK(by_path->time_s == by_name->time_s);
+
+  // Paths that name no coordinate's value are not read as one.
+  for (const char* label :
+       {"/jointset/arm_flex_r/value", "/jointset//arm_flex_r/value", "/jointset/a/b/arm_flex_r/value",
+        "/forceset/acromial_r/arm_flex_r/value", "/jointset/acromial_r/arm_flex_r/speed",
+        "/jointset/acromial_r/arm_flex_r/"}) {
+    INFO(label);
+    CHECK_THAT(osim_error(osim_text(std::string("time\t") + label + "\tarm_add_r\tarm_rot_r\telbow_flex_r",
+                                    "0\t1\t2\t3\t4\n")),
+               Catch::Matchers::Contains("no coordinate set of a known arm model"));
+  }
+  // One coordinate in two columns: refused, naming both.
+  CHECK(osim_error(osim_text("time\tarm_flex_r\tarm_add_r\tarm_rot_r\telbow_flex_r\t"
+                             "/jointset/acromial_r/arm_flex_r/value",
+                             "0\t1\t2\t3\t4\t5\n")) ==
+        "f.mot: line 5: coordinate 'arm_flex_r' is in two columns, 'arm_flex_r' and "
+        "'/jointset/acromial_r/arm_flex_r/value'");
 }
 
 TEST_CASE("opensim storage: each malformed input is refused with its one line", "[motion]") {

@@ -1,6 +1,9 @@
 // OpenSim's joint-angle files (.mot motion, .sto storage): a header ending in `endheader`
 // (keys such as inDegrees=yes, nRows, nColumns), a tab-separated column-name line starting
-// with `time`, then one row per frame. The shoulder and elbow coordinates of a known OpenSim
+// with `time`, then one row per frame. A column is named by its coordinate (`arm_flex_r`, as
+// inverse kinematics writes) or, in OpenSim 4's states files, by the coordinate's state path
+// (`/jointset/acromial_r/arm_flex_r/value`; the `/speed` and other state columns are not used).
+// The shoulder and elbow coordinates of a known OpenSim
 // arm model (docs/motion.md, "OpenSim coordinates") become each arm's humerus orientation and
 // elbow flexion (recording.hpp) through that model's own joint axes.
 #pragma once
@@ -22,6 +25,7 @@ namespace csef::motion {
 /// wrong number of values, a value that is not a finite number, time not strictly increasing,
 /// nRows/nColumns that are not counts, disagree with the table or exceed kMaxFrames, inDegrees
 /// neither yes nor no, no coordinate set of a known arm model (naming the sets' columns), a
+/// coordinate of a set in use found in two columns (a plain name and a state path, say), a
 /// format other than mot or sto, a text above kMaxRecordingBytes.
 Result<Recording> read_opensim_storage(std::string_view text, std::string_view format,
                                        const std::string& name);
