@@ -52,9 +52,7 @@ class Reader {
   }
   // The numeric key's range (key_spec.hpp: bake_config_key_specs, docs/configs.md).
   static const KeySpec& spec(const std::string& key) {
-    static const KeySpec none = closed("", KeyType::Real, 1.0, 0.0, "");  // refuses every value
-    const KeySpec* s = find_key_spec(bake_config_key_specs(), key);
-    return s != nullptr ? *s : none;
+    return key_spec_or_refusal(bake_config_key_specs(), key);
   }
   // A numeric key (present) checked against its range: the value, or the key's one line.
   Result<double> real(const std::string& key) const {

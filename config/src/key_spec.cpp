@@ -114,6 +114,12 @@ const KeySpec* find_key_spec(std::span<const KeySpec> table, std::string_view ke
   return nullptr;
 }
 
+const KeySpec& key_spec_or_refusal(std::span<const KeySpec> table, std::string_view key) noexcept {
+  static constexpr KeySpec kRefuseAll = closed("", KeyType::Real, 1.0, 0.0, "");  // [1, 0]: empty
+  const KeySpec* s = find_key_spec(table, key);
+  return s != nullptr ? *s : kRefuseAll;
+}
+
 Result<double> check_real(const KeySpec& spec, std::string_view text) {
   return kd::check_one(spec, text, 0, false);
 }

@@ -65,9 +65,7 @@ const config::KeySpec kKeys[] = {
 };
 
 const config::KeySpec& spec(const std::string& key) {
-  static const config::KeySpec none = closed("", Real, 1.0, 0.0, "");  // refuses every value
-  const config::KeySpec* s = config::find_key_spec(kKeys, key);
-  return s != nullptr ? *s : none;
+  return config::key_spec_or_refusal(kKeys, key);
 }
 
 }  // namespace experiment_keys

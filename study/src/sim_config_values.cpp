@@ -86,10 +86,7 @@ Error SimConfigValues::bad(const std::string& key, const std::string& why) const
 }
 
 const config::KeySpec& SimConfigValues::spec(const std::string& key) const {
-  static const config::KeySpec none =
-      config::closed("", config::KeyType::Real, 1.0, 0.0, "");  // refuses every value
-  const config::KeySpec* s = config::find_key_spec(specs_, key);
-  return s != nullptr ? *s : none;
+  return config::key_spec_or_refusal(specs_, key);
 }
 
 std::optional<Error> SimConfigValues::real(const std::string& key, double& out) const {

@@ -296,6 +296,21 @@ TEST_CASE("the range text names both ends, the unit and a sentinel", "[config][r
   CHECK_FALSE(std::signbit(pi[1]));  // -0 is read as 0
 }
 
+TEST_CASE("a key its table does not list gets a spec that refuses every value", "[config][ranges]") {
+  const auto table = csef::config::bake_config_key_specs();
+  const KeySpec& height = csef::config::key_spec_or_refusal(table, "subject.height");
+  CHECK(&height == csef::config::find_key_spec(table, "subject.height"));
+  CHECK(csef::config::check_real(height, "1.75").value() == 1.75);
+  const KeySpec& missing = csef::config::key_spec_or_refusal(table, "subject.no_such_key");
+  CHECK(csef::config::find_key_spec(table, "subject.no_such_key") == nullptr);
+  for (const char* v : {"0", "1", "0.5", "-1", "1e300"}) {
+    INFO(v);
+    CHECK_FALSE(in_range(missing, std::stod(v)));
+    CHECK_FALSE(csef::config::check_real(missing, v));
+  }
+  CHECK(&csef::config::key_spec_or_refusal({}, "a") == &missing);  // one refusal for every table
+}
+
 TEST_CASE("every key of every table has its row in docs/configs.md", "[config][ranges][docs]") {
   const std::string docs = read_text(csef::test::source_path("docs/configs.md"));
   for (const ConfigKind& kind : kinds())

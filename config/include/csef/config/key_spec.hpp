@@ -70,6 +70,11 @@ bool in_range(const KeySpec& spec, double v) noexcept;
 /// nullptr.
 const KeySpec* find_key_spec(std::span<const KeySpec> table, std::string_view key) noexcept;
 
+/// The spec of `key` in `table`, or for a key the table does not list one whose range is empty,
+/// so that check_real refuses every value: a reader that asks for a key its table forgot gets
+/// a refusal naming the key, never an unchecked number.
+const KeySpec& key_spec_or_refusal(std::span<const KeySpec> table, std::string_view key) noexcept;
+
 /// The text of a key of spec's type checked against its range. The error is the part of the
 /// one-line message after "<key> = '<value>': ", always ending in the range: "must be in
 /// [0, 100] rad", "not a number; must be in ...", "not a finite number; must be in ...",
