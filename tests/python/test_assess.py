@@ -224,6 +224,43 @@ def test_with_a_field(field, sample, tmp_path):
                                       "--out", str(tmp_path / "x"))
 
 
+
+def long_recording(path, frames):
+    """The sample's frames repeated to `frames` frames (a long recording of the same reach)."""
+    head, motion = SAMPLE.read_text().split("MOTION\n", 1)
+    lines = motion.strip("\n").split("\n")
+    rows = lines[2:]
+    path.write_text(head + "MOTION\nFrames: %d\n%s\n" % (frames, lines[1]) +
+                    "".join(rows[i % len(rows)] + "\n" for i in range(frames)))
+    return path
+
+
+def test_a_long_recording_is_drawn_per_time_bin(field, tmp_path):
+    import sys
+    sys.path.insert(0, str(SOURCE / "tools"))
+    import assessment_figure as fig
+    # The bins against a brute force: each frame in the bin its time falls in, every bin's
+    # frames contiguous, the worst frame of each bin its maximum.
+    t = np.sort(np.random.default_rng(3).uniform(0.0, 50.0, 5000))
+    starts, centres, width = fig.time_bins(t, np)
+    assert width == (t[-1] - t[0]) / fig.BINS and len(starts) <= fig.BINS and starts[0] == 0
+    index = np.minimum(np.floor((t - t[0]) / width), fig.BINS - 1)
+    for b, (lo, hi) in enumerate(zip(starts, list(starts[1:]) + [len(t)])):
+        assert np.all(index[lo:hi] == index[lo]) and (hi == len(t) or index[hi] != index[lo])
+        assert abs(centres[b] - (t[0] + (index[lo] + 0.5) * width)) <= 1e-12
+    values = np.random.default_rng(4).normal(size=len(t))
+    worst = np.maximum.reduceat(values, starts)
+    for b, (lo, hi) in enumerate(zip(starts, list(starts[1:]) + [len(t)])):
+        assert worst[b] == values[lo:hi].max()
+    assert fig.time_bins(t[: 2 * fig.BINS], np) is None  # room for every frame: drawn as is
+
+    # The whole figure of a 3000-frame recording with a field: drawn per bin, the same layout.
+    a = csef.assess(long_recording(tmp_path / "long.bvh", 3000), field=field)
+    assert len(a.arms["right"].rula) == 3000
+    a.write(tmp_path / "long")
+    csef.assess(SAMPLE, field=field).write(tmp_path / "short")
+    assert png_size(tmp_path / "long/timeline.png") == png_size(tmp_path / "short/timeline.png")
+
 def test_the_example_of_docs_python_md_runs(tmp_path, monkeypatch, capsys):
     # The block under "## Recorded motion", exactly as the page shows it, from a folder
     # holding the sample recording.
